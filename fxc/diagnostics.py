@@ -1,0 +1,143 @@
+"""Diagnostics as data, and their rendering.
+
+Every stage reports problems by adding a `Diagnostic` to a `Diagnostics` sink; nothing prints or
+raises on a user error.  Rendering is separate: clang style text (`file:line:col: error: msg
+[code]`, the source line and a caret) or JSON for tools.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Iterable, Iterator
+
+from .source import Span
+
+
+class Severity(str, Enum):
+    ERROR = "error"
+    WARNING = "warning"
+    NOTE = "note"
+
+
+@dataclass(frozen=True, slots=True)
+class Note:
+    """A related place (or a plain remark when span is None)."""
+
+    message: str
+    span: Span | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Diagnostic:
+    severity: Severity
+    code: str
+    message: str
+    span: Span | None
+    notes: tuple[Note, ...] = ()
+
+    def with_notes(self, *notes: Note) -> "Diagnostic":
+        return Diagnostic(self.severity, self.code, self.message, self.span, self.notes + notes)
+
+
+class FatalError(Exception):
+    """Raised to stop a stage after a diagnostic that leaves nothing sensible to do."""
+
+
+@dataclass
+class Diagnostics:
+    """The sink every stage writes to."""
+
+    items: list[Diagnostic] = field(default_factory=list)
+    max_errors: int = 200
+
+    def add(self, diag: Diagnostic) -> Diagnostic:
+        self.items.append(diag)
+        if diag.severity is Severity.ERROR and self.error_count > self.max_errors:
+            raise FatalError(f"too many errors (more than {self.max_errors})")
+        return diag
+
+    def error(self, code: str, message: str, span: Span | None, *notes: Note) -> Diagnostic:
+        return self.add(Diagnostic(Severity.ERROR, code, message, span, notes))
+
+    def warning(self, code: str, message: str, span: Span | None, *notes: Note) -> Diagnostic:
+        return self.add(Diagnostic(Severity.WARNING, code, message, span, notes))
+
+    @property
+    def error_count(self) -> int:
+        return sum(1 for d in self.items if d.severity is Severity.ERROR)
+
+    @property
+    def has_errors(self) -> bool:
+        return any(d.severity is Severity.ERROR for d in self.items)
+
+    def __iter__(self) -> Iterator[Diagnostic]:
+        return iter(self.items)
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+
+# --------------------------------------------------------------------------- rendering
+
+
+def _snippet(span: Span) -> list[str]:
+    """The source line of `span` and a caret line under it (tabs kept so columns align)."""
+    f = span.file
+    line, col = f.physical_line_col(span.start)
+    text = f.line_text(line)
+    if not text.strip() and span.start >= len(f.text):
+        return []
+    lead = "".join(c if c == "\t" else " " for c in text[: col - 1])
+    end_line, end_col = f.physical_line_col(max(span.start, span.end - 1))
+    width = end_col - col + 1 if end_line == line and span.end > span.start else 1
+    width = max(1, min(width, len(text) - col + 1))
+    return [text, lead + "^" + "~" * (width - 1)]
+
+
+def _where(span: Span | None, fallback: str) -> str:
+    if span is None:
+        return fallback
+    name, line, col = span.location()
+    return f"{name}:{line}:{col}"
+
+
+def render(diag: Diagnostic, program: str = "fxc") -> str:
+    head = f"{_where(diag.span, program)}: {diag.severity.value}: {diag.message} [{diag.code}]"
+    lines = [head]
+    if diag.span is not None:
+        lines += _snippet(diag.span)
+    for note in diag.notes:
+        lines.append(f"{_where(note.span, program)}: note: {note.message}")
+        if note.span is not None:
+            lines += _snippet(note.span)
+    return "\n".join(lines)
+
+
+def render_all(diags: Iterable[Diagnostic]) -> str:
+    return "".join(render(d) + "\n" for d in diags)
+
+
+def _span_json(span: Span | None) -> dict | None:
+    if span is None:
+        return None
+    name, line, col = span.location()
+    end_name, end_line, end_col = span.file.location(span.end)
+    return {"file": name, "line": line, "column": col, "end_line": end_line, "end_column": end_col}
+
+
+def to_json(diags: Iterable[Diagnostic]) -> str:
+    return json.dumps(
+        [
+            {
+                "severity": d.severity.value,
+                "code": d.code,
+                "message": d.message,
+                "location": _span_json(d.span),
+                "notes": [{"message": n.message, "location": _span_json(n.span)} for n in d.notes],
+            }
+            for d in diags
+        ],
+        indent=2,
+    )
