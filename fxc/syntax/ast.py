@@ -301,7 +301,7 @@ class Attribute(Node):
     """`[unroll]`, `[unroll(4)]`, `[numthreads(8,8,1)]`."""
 
     name: str
-    args: tuple[Expr, ...] | None = None
+    args: tuple[Expr, ...] = ()
 
 
 @dataclass(frozen=True)

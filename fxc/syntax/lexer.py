@@ -127,6 +127,7 @@ class Lexer:
         self.diags = diags
         self.scopes: list[set[str]] = [set()]
         self.template_depth = 0
+        self.bad_tokens: set[int] = set()  # indexes of tokens with a lexical error already reported
 
     def is_user_type(self, name: str) -> bool:
         return any(name in s for s in self.scopes)
@@ -231,6 +232,7 @@ class Lexer:
             return _make("FLOAT", text, i, i)
         self.diags.error("bad-number", f"invalid numeric literal '{text}'", tok.span,
                          *expansion_notes(tok))
+        self.bad_tokens.add(i)
         return _make("INT", "0", i, i)
 
     def _asm_block(self, i: int, out: list[Token]) -> int:

@@ -408,19 +408,27 @@ class _SyntaxIssue(Exception):
 # ---------------------------------------------------------------------------- errors
 
 
-_EXPR_START = {"IDENT", "INT", "FLOAT", "STRING", "LPAR", "TRUE", "FALSE", "COMPILE",
-               "SAMPLER_STATE", "ASM_BLOCK", "MINUS", "PLUS", "BANG", "TILDE"}
+# Groups of terminals that a message names with one phrase.  Punctuation is given by its text
+# (the grammar names operator terminals itself), keywords by terminal name.
+_EXPR_START = {"IDENT", "INT", "FLOAT", "STRING", "TRUE", "FALSE", "COMPILE", "SAMPLER_STATE",
+               "ASM_BLOCK", "(", "-", "+", "!", "~", "++", "--"}
 _TYPE_START = {"TYPE", "TYPE_ID", "STRUCT"}
 _MODIFIERS = {"STATIC", "UNIFORM", "EXTERN", "SHARED", "CONST", "VOLATILE", "ROW_MAJOR",
               "COLUMN_MAJOR", "PRECISE", "GROUPSHARED", "INLINE", "EXPORT", "IN", "OUT", "INOUT",
               "NOINTERPOLATION", "LINEAR", "CENTROID", "NOPERSPECTIVE", "SAMPLE", "POINT", "LINE",
               "LINEADJ", "TRIANGLE", "TRIANGLEADJ", "SNORM", "UNORM", "UNSIGNED"}
+_OPERATORS = {"+", "-", "*", "/", "%", "|", "^", "&", "<", ">", "?", "=", ".", "[", "(", "||", "&&",
+              "==", "!=", "<=", ">=", "<<", ">>", "++", "--", "+=", "-=", "*=", "/=", "%=", "<<=",
+              ">>=", "&=", "|=", "^="}
 _STATEMENT_START = {"IF", "FOR", "WHILE", "DO", "SWITCH", "RETURN", "BREAK", "CONTINUE", "DISCARD"}
 _TOP_START = {"TECHNIQUE", "TECHNIQUE10", "TECHNIQUE11", "CBUFFER", "TBUFFER", "TYPEDEF"}
 
 
 def describe_expected(expected: set[str], tables: LexTables) -> str:
     """Lark's expected terminals, in the words a user would use."""
+    def names(group):
+        return {tables.punct.get(x, x) for x in group}
+
     exp = set(expected)
     phrases: list[str] = []
     if exp & _STATEMENT_START and "IDENT" in exp:
@@ -428,26 +436,44 @@ def describe_expected(expected: set[str], tables: LexTables) -> str:
     if exp & _TOP_START and exp & _TYPE_START:
         return "a declaration or a technique"
     if {"IDENT", "INT", "FLOAT"} <= exp:
-        exp -= _EXPR_START | _TYPE_START | {"__ANON_18", "__ANON_19"}
+        exp -= names(_EXPR_START) | _TYPE_START
         phrases.append("an expression")
+    if len(exp & names(_OPERATORS)) > 3:
+        exp -= names(_OPERATORS)
+        phrases.append("an operator")
+    if len(exp & _MODIFIERS) > 3 and not exp & _TYPE_START:
+        exp -= _MODIFIERS  # keyword state values (`MinFilter = linear;`): too rare to list
     if exp & _MODIFIERS and exp & _TYPE_START:
         exp -= _MODIFIERS | _TYPE_START
         phrases.append("a type")
+    if "IDENT" in exp and "TYPE_ID" in exp and "TYPE" not in exp:
+        exp.discard("TYPE_ID")  # a name that happens to be a type name is still a name
     if {"TYPE", "TYPE_ID"} <= exp:
         exp -= {"TYPE", "TYPE_ID"}
         phrases.append("a type")
     if "PASS" in exp and "RBRACE" in exp:
         exp -= {"PASS"}
         phrases.append("'pass'")
-    exp.discard("$END") if phrases or len(exp) > 1 else None
-    order = sorted(exp, key=lambda t: (t.startswith("__"), tables.display.get(t, t)))
+    if phrases or len(exp) > 1:
+        exp.discard("$END")
+    order = sorted(exp, key=lambda t: tables.display.get(t, t))
     phrases += [tables.display.get(t, t.lower()) for t in order]
     if len(phrases) > 4:
-        phrases = phrases[:4] + ["..."]
-        return "one of " + ", ".join(phrases)
+        return "one of " + ", ".join(phrases[:4] + ["..."])
     if len(phrases) <= 2:
         return " or ".join(phrases)
     return ", ".join(phrases[:-1]) + " or " + phrases[-1]
+
+
+def _acceptable(e: UnexpectedInput) -> set[str]:
+    """The terminals that could have come instead: exact, unlike LALR's merged lookaheads."""
+    ip = getattr(e, "interactive_parser", None)
+    if ip is not None:
+        try:
+            return set(ip.accepts())
+        except Exception:  # accepts() replays the parser; fall back to the table's view
+            pass
+    return set(getattr(e, "expected", None) or ())
 
 
 def describe_token(tok, tables: LexTables) -> str:
@@ -509,7 +535,9 @@ class Parser:
         self.tables = _tables()
 
     def parse(self) -> A.TranslationUnit:
-        toks = Lexer(self.tables, self.pp, self.diags).tokens()
+        lexer = Lexer(self.tables, self.pp, self.diags)
+        toks = lexer.tokens()
+        self.lexical_errors = lexer.bad_tokens
         decls: list = []
         bounds = None
         pos, errors = 0, 0
@@ -557,7 +585,7 @@ class Parser:
         """Reports a syntax error; returns the index (in toks) of the offending token."""
         tables = self.tables
         tok = e.token if isinstance(e, UnexpectedToken) else None
-        expected = set(getattr(e, "expected", None) or ())
+        expected = _acceptable(e)
         what = describe_expected(expected, tables) if expected else ""
         if tok is None or tok.type == "$END":
             bad_index = len(toks)
@@ -569,14 +597,15 @@ class Parser:
         bad_index = next(k for k in range(len(toks)) if toks[k].start_pos == tok.start_pos)
         pptok = self.pp[tok.start_pos]
         prev = self.pp[toks[bad_index - 1].end_pos - 1] if bad_index > 0 else None
-        lone = expected <= {"SEMICOLON", "RPAR", "RSQB", "RBRACE", "COMMA", "MORETHAN", "COLON"}
-        if (prev is not None and lone and "SEMICOLON" in expected
+        if tok.start_pos in self.lexical_errors:
+            return bad_index  # already reported by the lexer
+        if (prev is not None and "SEMICOLON" in expected
                 and prev.span.file is pptok.span.file
                 and prev.span.file.physical_line_col(prev.span.end)[0]
                 < pptok.span.file.physical_line_col(pptok.span.start)[0]):
             # `x = 1` at the end of a line: point just past it, as a reader expects
             span = Span(prev.span.file, prev.span.end, prev.span.end)
-            self.diags.error("syntax", f"expected {what}", span, *expansion_notes(prev))
+            self.diags.error("syntax", "expected ';'", span, *expansion_notes(prev))
             return bad_index
         msg = f"unexpected {describe_token(tok, tables)}" + (f", expected {what}" if what else "")
         self.diags.error("syntax", msg, self._lark_tok_span(tok), *expansion_notes(pptok))
