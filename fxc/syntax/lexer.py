@@ -58,6 +58,9 @@ OBJECT_TYPES = {
 
 BUILTIN_TYPES = _numeric_type_names() | OBJECT_TYPES
 
+# Deeper bracket nesting than this is refused: later stages walk the tree recursively.
+MAX_NESTING = 256
+
 # ---------------------------------------------------------------------------- literals
 
 INT_RE = re.compile(r"(0[xX][0-9a-fA-F]+|[0-9]+)([uUlL]*)\Z")
@@ -139,7 +142,8 @@ class Lexer:
         pending_typedefs: dict[int, list[str]] = {}
         i, n = 0, len(pp)
         prev_type = None
-        depth = 0
+        depth = 0    # braces, for type-name scopes and pragmas
+        nesting = 0  # every kind of bracket
         while i < n:
             tok = pp[i]
             kind, text = tok.kind, tok.text
@@ -198,6 +202,15 @@ class Lexer:
                     depth = max(0, depth - 1)
                     if len(self.scopes) > 1:
                         self.scopes.pop()
+                if ttype in ("LPAR", "LSQB", "LBRACE"):
+                    nesting += 1
+                    if nesting > MAX_NESTING:
+                        self.diags.error(
+                            "too-deep", f"brackets nested more than {MAX_NESTING} levels deep",
+                            tok.span, *expansion_notes(tok))
+                        return []
+                elif ttype in ("RPAR", "RSQB", "RBRACE"):
+                    nesting = max(0, nesting - 1)
                 out.append(_make(ttype, text, i, i))
             elif kind == T.PRAGMA:
                 if depth == 0:

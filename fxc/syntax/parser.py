@@ -14,7 +14,8 @@ import functools
 from importlib import resources
 from pathlib import Path
 
-from lark import Lark, Transformer, Tree, v_args
+from lark import Lark, v_args
+from lark.visitors import Transformer_NonRecursive
 from lark.exceptions import UnexpectedInput, UnexpectedToken, VisitError
 from lark.lexer import Lexer as LarkLexer
 
@@ -88,7 +89,7 @@ def _unescape(text: str) -> str:
 
 
 @v_args(meta=True)
-class _Builder(Transformer):
+class _Builder(Transformer_NonRecursive):
     def __init__(self, pp: list[PPToken]):
         super().__init__(visit_tokens=False)
         self.pp = pp

@@ -1,0 +1,26 @@
+"""Printing an AST and parsing the text again gives the same AST, for every demo effect."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fxc.diagnostics import render_all
+from fxc.pipeline import parse_file
+from helpers import round_trip
+
+ROOT = Path(__file__).resolve().parents[1]
+EFFECTS = sorted((ROOT / "effects").glob("**/*.fx"))
+
+
+def test_there_are_effects():
+    assert len(EFFECTS) >= 10
+
+
+@pytest.mark.parametrize("path", EFFECTS, ids=[p.name for p in EFFECTS])
+def test_effect_parses_and_round_trips(path):
+    r = parse_file(str(path))
+    assert r.ok, render_all(r.diags)
+    assert r.diags.items == [], render_all(r.diags)
+    assert round_trip(r.unit) == r.unit
