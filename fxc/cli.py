@@ -46,14 +46,14 @@ def _emit(diags, fmt: str) -> None:
 
 
 def cmd_check(args) -> int:
-    from .pipeline import parse_file
+    from .pipeline import check_file
 
     options = _options(args)
     status = EXIT_OK
     everything = []
     for path in args.files:
         try:
-            result = parse_file(path, options)
+            result = check_file(path, options)
         except OSError as e:
             sys.stderr.write(f"fxc: error: cannot read '{path}': {e.strerror or e}\n")
             status = max(status, EXIT_USAGE)

@@ -8,11 +8,15 @@ and the tests call.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 from .diagnostics import Diagnostics, FatalError
 from .source import SourceFile, SourceManager
 from .syntax import ast as A
+
+if TYPE_CHECKING:  # the stages import these when they run
+    from .effect import Effect
+    from .semantic.ir import Module
 
 
 @dataclass
@@ -64,3 +68,40 @@ def parse_source(text: str, name: str = "<input>", options: Options | None = Non
     file = sources.add(name, text)
     unit = _front_end(file, sources, diags, options or Options())
     return FrontEndResult(unit, diags, sources, file)
+
+
+@dataclass
+class CheckResult(FrontEndResult):
+    module: "Module | None" = None
+    effect: "Effect | None" = None
+
+    @property
+    def ok(self) -> bool:
+        return self.effect is not None and not self.diags.has_errors
+
+
+def _check(front: FrontEndResult) -> CheckResult:
+    from .semantic.check import Checker
+    from .semantic.techniques import EffectBuilder
+
+    result = CheckResult(front.unit, front.diags, front.sources, front.file)
+    if not front.ok:
+        return result
+    try:
+        checker = Checker(front.unit, front.diags)
+        module = checker.check()
+        effect = EffectBuilder(checker, module, front.file.path).build()
+    except FatalError as e:
+        front.diags.error("too-many-errors", str(e), None)
+        return result
+    result.module, result.effect = module, effect
+    return result
+
+
+def check_file(path: str, options: Options | None = None) -> CheckResult:
+    """Preprocess, parse and check an effect file: the typed IR and the effect model."""
+    return _check(parse_file(path, options))
+
+
+def check_source(text: str, name: str = "<input>", options: Options | None = None) -> CheckResult:
+    return _check(parse_source(text, name, options))

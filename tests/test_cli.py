@@ -23,7 +23,8 @@ def run_fxc(*args, cwd=None):
 
 def test_check_clean_file_exits_0(tmp_path, capsys):
     f = tmp_path / "ok.fx"
-    f.write_text("float4 PS() : COLOR { return 1; }\ntechnique T { pass { PixelShader = compile ps_2_0 PS(); } }\n")
+    f.write_text("float4 VS(float4 p : POSITION) : POSITION { return p; }\nfloat4 PS() : COLOR { return 1; }\n"
+                 "technique T { pass { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n")
     assert main(["check", str(f)]) == 0
     assert capsys.readouterr().err == ""
 

@@ -29,8 +29,9 @@ def test_wheel_installs_and_checks_from_another_directory(tmp_path):
     work = tmp_path / "elsewhere"
     work.mkdir()
     (work / "shader.fx").write_text(
+        "void VS(float4 p : POSITION, inout float2 uv : TEXCOORD0, out float4 o : POSITION) { o = p; }\n"
         "float4 PS(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }\n"
-        "technique T { pass P0 { PixelShader = compile ps_2_0 PS(); } }\n")
+        "technique T { pass P0 { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }\n")
     (work / "broken.fx").write_text("float4 x = ;\n")
     where = subprocess.run([str(py), "-c", "import fxc; print(fxc.__file__)"], cwd=work,
                            capture_output=True, text=True, check=True)

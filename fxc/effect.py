@@ -1,0 +1,125 @@
+"""The effect model: what an effect declares, as plain data.
+
+The checker builds it; the back end reflects it to JSON; the runtime runs it.  Values are Python
+data (bool, int, float, str, tuples for vectors and rows of matrices), references to other
+effect parameters are `Ref`, bare identifiers in state values are resolved to their enumeration
+values by the state tables.  Nothing here refers to the checker's internals.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Union
+
+from .semantic.types import Type
+from .source import Span
+
+
+@dataclass(frozen=True)
+class Ref:
+    """A reference to an effect parameter or state object by name (`<tex>`, `(s)`, `NoBlend`)."""
+
+    name: str
+    index: int | None = None  # `vsArray[2]`
+
+
+Value = Union[bool, int, float, str, tuple, Ref, None]
+
+
+@dataclass(frozen=True)
+class Annotation:
+    name: str
+    type: str          # as written: "string", "float", "float2", ...
+    value: Value
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+def find_annotation(annotations: tuple[Annotation, ...], name: str) -> Annotation | None:
+    """Annotation names match case-insensitively, as FX Composer matched them."""
+    low = name.lower()
+    return next((a for a in annotations if a.name.lower() == low), None)
+
+
+@dataclass(frozen=True)
+class StateAssignment:
+    """One state set by a pass, a sampler_state block or a state object."""
+
+    name: str            # canonical spelling from the state table (e.g. "CullMode")
+    index: int | None    # `Texture[0]`, `BlendEnable[1]`
+    value: Value         # resolved: enum values as ints, flags or'ed, references as Ref
+    text: str            # the value as a reader names it ("CCW", "Red|Green", "<tex>")
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class ShaderBinding:
+    """`VertexShader = compile vs_3_0 VS(1, Param);` — a pass's shader for one stage."""
+
+    stage: str                     # vs, ps, gs, hs, ds, cs
+    profile: str                   # vs_3_0, ps_4_0, ...
+    entry: str                     # the HLSL function
+    args: tuple[Value, ...]        # the bound `uniform` parameters, folded, or Ref to parameters
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class ScriptCommand:
+    """One `Command[index]=value;` of a DXSAS Script annotation."""
+
+    command: str           # canonical spelling ("RenderColorTarget", "Clear", "Draw", ...)
+    index: int | None      # RenderColorTarget0 -> 0
+    value: str
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A non-static global: what a host sets (uniforms, textures, samplers, strings)."""
+
+    name: str
+    type: Type
+    semantic: str | None
+    annotations: tuple[Annotation, ...]
+    value: Value                    # the folded initialiser, None when absent
+    modifiers: tuple[str, ...] = ()
+    states: tuple[StateAssignment, ...] = ()  # samplers and DX10 state objects
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+    def annotation(self, name: str) -> Annotation | None:
+        return find_annotation(self.annotations, name)
+
+
+@dataclass(frozen=True)
+class Pass:
+    name: str
+    annotations: tuple[Annotation, ...]
+    shaders: tuple[ShaderBinding, ...]
+    states: tuple[StateAssignment, ...]
+    script: tuple[ScriptCommand, ...] | None
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+    def shader(self, stage: str) -> ShaderBinding | None:
+        return next((s for s in self.shaders if s.stage == stage), None)
+
+
+@dataclass(frozen=True)
+class Technique:
+    name: str
+    annotations: tuple[Annotation, ...]
+    passes: tuple[Pass, ...]
+    script: tuple[ScriptCommand, ...] | None
+    span: Span | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Effect:
+    path: str
+    parameters: tuple[Parameter, ...]
+    techniques: tuple[Technique, ...]
+    script: tuple[ScriptCommand, ...] | None = None  # the STANDARDSGLOBAL parameter's Script
+
+    def parameter(self, name: str) -> Parameter | None:
+        return next((p for p in self.parameters if p.name == name), None)
+
+    def technique(self, name: str) -> Technique | None:
+        return next((t for t in self.techniques if t.name == name), None)

@@ -1,0 +1,1287 @@
+"""The checker: names, types, conversions and overloads, from the AST to the typed IR.
+
+It accepts what Microsoft's HLSL compiler accepts for shader models 2 to 5 and reports what it
+rejects, at the construct that is wrong.  Implicit conversions become `ir.Convert` nodes (with the
+X3206-style truncation warning), every call is resolved to a function or an intrinsic row, and
+constants are folded where HLSL needs them.  Techniques, passes and parameters are then turned
+into the effect model by `fxc.semantic.techniques`.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field, replace
+
+from ..diagnostics import Diagnostics, Note
+from ..source import Span
+from ..syntax import ast as A
+from . import intrinsics, ir
+from . import types as T
+from .fold import NotConstant, fold
+from .types import Kind, Rank
+
+_uid = itertools.count(1)
+
+VECTOR_SETS = ("xyzw", "rgba")
+
+
+@dataclass
+class FunctionGroup:
+    """All overloads of one function name, with their bodies once checked."""
+
+    name: str
+    decls: list[ir.FunctionDecl] = field(default_factory=list)
+    bodies: dict[int, ir.Block] = field(default_factory=dict)   # decl uid -> body
+    defaults: dict[int, tuple] = field(default_factory=dict)    # decl uid -> default args (ir or None)
+
+
+class Scope:
+    def __init__(self, parent: "Scope | None" = None):
+        self.parent = parent
+        self.values: dict[str, object] = {}
+        self.types: dict[str, T.Type] = {}
+
+    def lookup(self, name: str):
+        s = self
+        while s is not None:
+            if name in s.values:
+                return s.values[name]
+            s = s.parent
+        return None
+
+    def lookup_type(self, name: str) -> T.Type | None:
+        s = self
+        while s is not None:
+            if name in s.types:
+                return s.types[name]
+            s = s.parent
+        return None
+
+
+@dataclass
+class FunctionContext:
+    decl: ir.FunctionDecl
+    loop_depth: int = 0
+    switch_depth: int = 0
+
+
+class Checker:
+    def __init__(self, unit: A.TranslationUnit, diags: Diagnostics):
+        self.unit = unit
+        self.diags = diags
+        self.globals = Scope()
+        self.scope = self.globals
+        self.consts: dict[int, object] = {}          # values of constant variables, by uid
+        self.global_list: list[ir.Global] = []
+        self.functions: dict[str, FunctionGroup] = {}
+        self.function_order: list[tuple[FunctionGroup, ir.FunctionDecl]] = []
+        self.structs: list[T.Struct] = []
+        self.techniques: list[A.Technique] = []
+        self.global_decls: dict[int, A.Declarator] = {}  # variable uid -> its declarator
+        self.row_major_default = False
+        self.fn: FunctionContext | None = None
+        self.calls: dict[int, list[tuple[ir.FunctionDecl, Span | None]]] = {}  # caller uid -> callees
+        self.loop_vars: set[int] = set()  # uids of variables declared in a for-loop's init
+
+    # ------------------------------------------------------------------ diagnostics
+
+    def error(self, code: str, message: str, span: Span | None, *notes: Note) -> None:
+        self.diags.error(code, message, span, *notes)
+
+    def warning(self, code: str, message: str, span: Span | None, *notes: Note) -> None:
+        self.diags.warning(code, message, span, *notes)
+
+    # ------------------------------------------------------------------ driver
+
+    def check(self) -> ir.Module:
+        for d in self.unit.decls:
+            self.top_decl(d)
+        self.check_recursion()
+        functions = []
+        for group, decl in self.function_order:
+            body = group.bodies.get(decl.uid)
+            if body is not None:
+                functions.append(ir.Function(decl, body))
+        return ir.Module(tuple(self.global_list), tuple(functions), tuple(self.structs))
+
+    def top_decl(self, d) -> None:
+        if isinstance(d, A.Pragma):
+            self.pragma(d)
+        elif isinstance(d, A.VarDecl):
+            self.global_var_decl(d)
+        elif isinstance(d, A.StructDecl):
+            st = self.struct_def(d.struct, self.globals)
+            for dec in d.declarators:
+                self.global_declarator(d.modifiers, st, dec, d.span)
+        elif isinstance(d, A.Typedef):
+            self.typedef(d, self.globals)
+        elif isinstance(d, A.Function):
+            self.function(d)
+        elif isinstance(d, A.CBuffer):
+            for m in d.members:
+                self.global_var_decl(m)
+        elif isinstance(d, A.Technique):
+            self.techniques.append(d)
+
+    def pragma(self, p: A.Pragma) -> None:
+        text = p.text.replace(" ", "")
+        if text.lower().startswith("pack_matrix("):
+            arg = text[len("pack_matrix("):].rstrip(")").lower()
+            if arg in ("row_major", "column_major"):
+                self.row_major_default = arg == "row_major"
+            else:
+                self.error("bad-pragma", f"'#pragma pack_matrix' takes row_major or column_major, not '{arg}'",
+                           p.span)
+
+    # ------------------------------------------------------------------ types
+
+    def resolve_type(self, t, scope: Scope | None = None) -> T.Type | None:
+        """A written type (TypeRef or StructDef), or None after reporting why not."""
+        scope = scope or self.scope
+        if isinstance(t, A.StructDef):
+            return self.struct_def(t, scope)
+        name = t.name
+        if t.user:
+            found = scope.lookup_type(name)
+            if found is None:
+                self.error("unknown-type", f"unknown type '{name}'", t.span)
+            return found
+        scalar = T.SCALAR_NAMES.get(name)
+        if scalar is not None:
+            return T.Scalar(scalar)
+        kind_name, rows, cols = _split_numeric(name)
+        if kind_name is not None:
+            kind = T.SCALAR_NAMES[kind_name]
+            return T.Vector(kind, rows) if cols is None else T.Matrix(kind, rows, cols)
+        if name in ("vector", "matrix"):
+            return self.template_numeric(t)
+        if name == "void":
+            return T.VOID
+        if name == "string":
+            return T.STRING
+        tex = T.TEXTURE_SPELLINGS.get(name.lower(), name if name in T.TEXTURE_DIMS else None)
+        if tex is not None:
+            return self.template_texture(t, tex)
+        if name in T.SAMPLER_DIMS:
+            return T.Sampler(name)
+        if name in T.SHADER_KINDS or name in T.STATE_OBJECT_KINDS:
+            return T.Object(name)
+        if name in T.STREAM_KINDS:
+            args = [self.resolve_type(a) for a in t.args if isinstance(a, A.TypeRef)]
+            count = next((a.value for a in t.args if isinstance(a, A.IntLit)), None)
+            if not args or args[0] is None:
+                self.error("bad-type", f"'{name}' needs an element type: {name}<T>", t.span)
+                return None
+            return T.Object(name, args[0], count)
+        self.error("unknown-type", f"unknown type '{name}'", t.span)
+        return None
+
+    def template_numeric(self, t: A.TypeRef) -> T.Type | None:
+        if not t.args:
+            return T.Vector(Kind.FLOAT, 4) if t.name == "vector" else T.Matrix(Kind.FLOAT, 4, 4)
+        want = 2 if t.name == "vector" else 3
+        elem = self.resolve_type(t.args[0]) if isinstance(t.args[0], A.TypeRef) else None
+        dims = [a.value for a in t.args[1:] if isinstance(a, A.IntLit)]
+        if len(t.args) != want or not isinstance(elem, T.Scalar) or len(dims) != want - 1 \
+                or not all(1 <= d <= 4 for d in dims):
+            form = "vector<T, N>" if t.name == "vector" else "matrix<T, R, C>"
+            self.error("bad-type", f"'{t.name}' takes a scalar type and sizes from 1 to 4: {form}", t.span)
+            return None
+        return T.Vector(elem.kind, dims[0]) if t.name == "vector" else T.Matrix(elem.kind, *dims)
+
+    def template_texture(self, t: A.TypeRef, kind: str) -> T.Type | None:
+        if not t.args:
+            return T.Texture(kind)
+        elem = self.resolve_type(t.args[0]) if isinstance(t.args[0], A.TypeRef) else None
+        samples = next((a.value for a in t.args[1:] if isinstance(a, A.IntLit)), None)
+        if elem is None:
+            return None
+        if not (T.is_numeric(elem) or isinstance(elem, T.Struct)) or isinstance(elem, T.Matrix):
+            self.error("bad-type", f"'{elem}' is not a texture element type", t.args[0].span)
+            return None
+        return T.Texture(kind, elem, samples)
+
+    def array_type(self, base: T.Type, dims: tuple, init: A.Expr | None, span: Span | None) -> T.Type | None:
+        t = base
+        for k, d in reversed(list(enumerate(dims))):
+            if d is None:
+                size = None
+                if k == 0 and isinstance(init, A.InitList):
+                    inner = T.components(t) or 1
+                    size = max(1, _count_leaves(init) // inner)
+                else:
+                    self.error("array-size", "an array needs a size here", span)
+                    return None
+            else:
+                size = self.const_int(d, "array size")
+                if size is None:
+                    return None
+                if size <= 0:
+                    self.error("array-size", f"array size must be positive, not {size}", d.span)
+                    return None
+            t = T.Array(t, size)
+        return t
+
+    def const_int(self, e: A.Expr, what: str) -> int | None:
+        x = self.expr(e)
+        if x is None:
+            return None
+        if not isinstance(x.type, T.Scalar) or not (x.type.kind.is_int or x.type.kind is Kind.BOOL):
+            if isinstance(x.type, T.Scalar) and x.type.kind.is_float:
+                x = ir.Convert(T.INT, x, span=x.span)
+            else:
+                self.error("not-constant", f"{what} must be an integer constant", e.span)
+                return None
+        try:
+            return int(fold(x, self.consts))
+        except NotConstant:
+            self.error("not-constant", f"{what} must be a constant expression", e.span)
+            return None
+
+    def struct_def(self, s: A.StructDef, scope: Scope) -> T.Struct | None:
+        fields: list[T.Field] = []
+        names: set[str] = set()
+        for m in s.members:
+            base = self.resolve_type(m.type, scope)
+            if base is None:
+                continue
+            if isinstance(base, (T.Sampler, T.Object)):
+                self.error("bad-member", f"a struct cannot hold '{base}'", m.type.span)
+                continue
+            for dec in m.declarators:
+                if dec.name in names:
+                    self.error("redefinition", f"struct member '{dec.name}' is already defined", dec.span)
+                    continue
+                names.add(dec.name)
+                t = self.array_type(base, dec.dims, None, dec.span)
+                if t is None:
+                    continue
+                if dec.init is not None:
+                    self.error("bad-member", "struct members cannot have initialisers", dec.init.span)
+                sem = _semantic(dec.bindings)
+                fields.append(T.Field(dec.name, t, sem, m.modifiers))
+        st = T.Struct(s.name or "", tuple(fields), next(_uid))
+        if s.name:
+            if s.name in scope.types:
+                self.error("redefinition", f"type '{s.name}' is already defined", s.span)
+            scope.types[s.name] = st
+        self.structs.append(st)
+        return st
+
+    def typedef(self, d: A.Typedef, scope: Scope) -> None:
+        base = self.resolve_type(d.type, scope)
+        if base is None:
+            return
+        for n in d.names:
+            t = self.array_type(base, n.dims, None, n.span)
+            if t is not None:
+                scope.types[n.name] = t
+
+    # ------------------------------------------------------------------ globals
+
+    def global_var_decl(self, d: A.VarDecl) -> None:
+        base = self.resolve_type(d.type, self.globals)
+        if base is None:
+            return
+        for dec in d.declarators:
+            self.global_declarator(d.modifiers, base, dec, d.span)
+
+    def storage_of(self, modifiers: tuple[str, ...], has_init: bool) -> str:
+        if "static" in modifiers:
+            return "const" if "const" in modifiers else "static"
+        if "const" in modifiers and has_init:
+            return "const"
+        return "global"
+
+    def global_declarator(self, modifiers, base: T.Type | None, dec: A.Declarator, span) -> None:
+        if base is None:
+            return
+        t = self.array_type(base, dec.dims, dec.init, dec.span)
+        if t is None:
+            return
+        if t == T.VOID:
+            self.error("bad-type", f"variable '{dec.name}' cannot be void", dec.span)
+            return
+        storage = self.storage_of(modifiers, dec.init is not None)
+        row_major = "row_major" in modifiers or ("column_major" not in modifiers and self.row_major_default)
+        var = ir.Variable(dec.name, t, storage, next(_uid), tuple(modifiers), _semantic(dec.bindings),
+                          row_major=row_major, span=dec.span)
+        if self.globals.lookup(dec.name) is not None and not isinstance(self.globals.lookup(dec.name), FunctionGroup):
+            prev = self.globals.lookup(dec.name)
+            self.error("redefinition", f"'{dec.name}' is already defined", dec.span,
+                       Note("the previous definition is here", prev.span))
+            return
+        init, value = None, None
+        if dec.init is not None and not isinstance(dec.init, (A.SamplerStateBlock, A.Compile, A.AsmBlock)):
+            init = self.initializer(dec.init, t)
+            if init is not None:
+                try:
+                    value = fold(init, self.consts)
+                except NotConstant:
+                    if storage == "global":
+                        self.error("not-constant", f"the initial value of parameter '{dec.name}' must be a constant",
+                                   dec.init.span)
+                if storage == "const" and value is not None:
+                    self.consts[var.uid] = value
+        elif isinstance(dec.init, A.AsmBlock):
+            self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", dec.init.span)
+        elif storage == "const":
+            self.error("const-init", f"constant '{dec.name}' needs an initial value", dec.span)
+        self.globals.values[dec.name] = var
+        self.global_decls[var.uid] = dec
+        self.global_list.append(ir.Global(var, init, value))
+
+    # ------------------------------------------------------------------ initialisers
+
+    def initializer(self, e: A.Expr, target: T.Type) -> ir.Expr | None:
+        """An initialiser: an expression converted to target, or a braced list flattened into it."""
+        if isinstance(e, A.InitList):
+            leaves: list[ir.Expr] = []
+            for item in _leaves(e):
+                x = self.expr(item)
+                if x is None:
+                    return None
+                leaves.append(x)
+            return self.aggregate(leaves, target, e.span)
+        x = self.expr(e)
+        if x is None:
+            return None
+        if isinstance(target, (T.Array, T.Struct)) and T.is_flat_numeric(x.type) and x.type != target:
+            if T.components(x.type) == T.components(target):
+                return self.aggregate([x], target, e.span)
+        return self.convert(x, target, e.span, "initialise")
+
+    def aggregate(self, leaves: list[ir.Expr], target: T.Type, span: Span | None) -> ir.Expr | None:
+        """`{...}` or a value spread over an aggregate, component by component."""
+        have = sum(T.components(x.type) for x in leaves)
+        need = T.components(target)
+        if not T.is_flat_numeric(target):
+            if len(leaves) == 1:
+                return self.convert(leaves[0], target, span, "initialise")
+            if isinstance(target, T.Array) and all(not T.is_flat_numeric(x.type) for x in leaves):
+                if len(leaves) != target.size:
+                    self.error("init-count", f"'{target}' takes {target.size} initial values, not {len(leaves)}", span)
+                    return None
+                conv = [self.convert(x, target.element, x.span, "initialise") for x in leaves]
+                return None if None in conv else ir.Construct(target, tuple(conv), span=span)
+            self.error("bad-init", f"cannot initialise '{target}' from a list", span)
+            return None
+        if not all(T.is_flat_numeric(x.type) for x in leaves):
+            bad = next(x for x in leaves if not T.is_flat_numeric(x.type))
+            self.error("bad-init", f"cannot use '{bad.type}' in an initialiser of '{target}'", bad.span)
+            return None
+        if have == 1 and need > 1 and len(leaves) == 1 and not isinstance(target, T.Struct):
+            return self.convert(leaves[0], target, span, "initialise")
+        if have != need:
+            self.error("init-count", f"'{target}' takes {need} initial values, not {have}", span)
+            return None
+        return ir.Construct(target, tuple(leaves), span=span)
+
+    # ------------------------------------------------------------------ conversions
+
+    def convert(self, x: ir.Expr, target: T.Type, span: Span | None, doing: str = "convert") -> ir.Expr | None:
+        if x.type == target:
+            return x
+        rank = T.conversion_rank(x.type, target)
+        if rank is None:
+            self.error("bad-conversion", f"cannot implicitly convert from '{x.type}' to '{target}'", span or x.span)
+            return None
+        if rank is Rank.TRUNCATION:
+            self.warning("truncation", f"implicit truncation of vector type: '{x.type}' to '{target}'", span or x.span)
+        return ir.Convert(target, x, span=x.span)
+
+    # ------------------------------------------------------------------ functions
+
+    def function(self, f: A.Function) -> None:
+        ret = self.resolve_type(f.return_type, self.globals)
+        if ret is None:
+            return
+        if isinstance(ret, T.Array):
+            self.error("bad-type", "functions cannot return arrays", f.return_type.span)
+            return
+        group = self.globals.lookup(f.name)
+        if group is not None and not isinstance(group, FunctionGroup):
+            self.error("redefinition", f"'{f.name}' is already defined as a variable", f.span,
+                       Note("the variable is declared here", group.span))
+            return
+        if f.name in intrinsics.TABLE:
+            self.error("redefinition", f"'{f.name}' is an intrinsic function and cannot be redefined", f.span)
+            return
+        if group is None:
+            group = FunctionGroup(f.name)
+            self.globals.values[f.name] = group
+            self.functions[f.name] = group
+        scope = Scope(self.globals)
+        params: list[ir.Variable] = []
+        defaults: list = []
+        ok = True
+        for p in f.params:
+            pt = self.resolve_type(p.type, self.globals)
+            if pt is None:
+                ok = False
+                continue
+            pt = self.array_type(pt, p.dims, None, p.span)
+            if pt is None or pt == T.VOID:
+                if pt == T.VOID:
+                    self.error("bad-type", f"parameter '{p.name}' cannot be void", p.span)
+                ok = False
+                continue
+            direction = "inout" if "inout" in p.modifiers or ("in" in p.modifiers and "out" in p.modifiers) \
+                else "out" if "out" in p.modifiers else "in"
+            if p.name in scope.values:
+                self.error("redefinition", f"parameter '{p.name}' is already defined", p.span)
+                ok = False
+                continue
+            var = ir.Variable(p.name, pt, "param", next(_uid), p.modifiers, _semantic(p.bindings), direction,
+                              row_major="row_major" in p.modifiers, span=p.span)
+            scope.values[p.name] = var
+            params.append(var)
+            dflt = None
+            if p.default is not None:
+                saved, self.scope = self.scope, self.globals
+                dflt = self.initializer(p.default, pt)
+                self.scope = saved
+            elif defaults and defaults[-1] is not None:
+                self.error("default-args", f"parameter '{p.name}' needs a default value: the parameters before it have one",
+                           p.span)
+            defaults.append(dflt)
+        if not ok:
+            return
+        attrs = tuple((a.name, tuple(self._attr_value(x) for x in a.args)) for a in f.attributes)
+        decl = ir.FunctionDecl(f.name, ret, tuple(params), _semantic(f.bindings), next(_uid), attrs, span=f.span)
+        existing = next((d for d in group.decls if [p.type for p in d.params] == [p.type for p in params]), None)
+        if existing is not None:
+            if existing.return_type != ret:
+                self.error("redefinition", f"'{f.name}' differs from its earlier declaration only by its return type",
+                           f.span, Note("the earlier declaration is here", existing.span))
+                return
+            if f.body is not None and existing.uid in group.bodies:
+                self.error("redefinition", f"function '{decl.signature()}' already has a body", f.span,
+                           Note("the earlier definition is here", existing.span))
+                return
+            decl = replace(existing, params=tuple(params), return_semantic=decl.return_semantic or existing.return_semantic,
+                           span=f.span if f.body is not None else existing.span)
+            group.decls[group.decls.index(existing)] = decl
+            self.function_order = [(g, decl if d.uid == decl.uid else d) for g, d in self.function_order]
+        else:
+            group.decls.append(decl)
+            self.function_order.append((group, decl))
+        group.defaults[decl.uid] = tuple(defaults)
+        if f.body is None:
+            return
+        saved_scope, saved_fn = self.scope, self.fn
+        self.scope, self.fn = scope, FunctionContext(decl)
+        self.calls.setdefault(decl.uid, [])
+        errors_before = self.diags.error_count
+        body = self.block(f.body, new_scope=False)
+        self.scope, self.fn = saved_scope, saved_fn
+        if body is None:
+            return
+        # a statement that failed to check is missing from body: do not guess about returns then
+        if ret != T.VOID and self.diags.error_count == errors_before and not _always_returns(body):
+            self.error("missing-return", f"not all control paths of '{f.name}' return a value", f.span)
+        group.bodies[decl.uid] = body
+
+    def _attr_value(self, e: A.Expr):
+        x = self.expr(e)
+        if x is None:
+            return None
+        try:
+            return fold(x, self.consts)
+        except NotConstant:
+            return None
+
+    def check_recursion(self) -> None:
+        """HLSL has no recursion: a call cycle is an error at the call that closes it."""
+        state: dict[int, int] = {}  # 1 visiting, 2 done
+        for start in list(self.calls):
+            if state.get(start):
+                continue
+            stack = [(start, iter(self.calls.get(start, ())))]
+            state[start] = 1
+            while stack:
+                uid, it = stack[-1]
+                nxt = next(it, None)
+                if nxt is None:
+                    state[uid] = 2
+                    stack.pop()
+                    continue
+                callee, span = nxt
+                if state.get(callee.uid) == 1:
+                    self.error("recursion", f"recursive call to '{callee.name}': HLSL functions cannot call themselves",
+                               span)
+                elif not state.get(callee.uid):
+                    state[callee.uid] = 1
+                    stack.append((callee.uid, iter(self.calls.get(callee.uid, ()))))
+
+    # ------------------------------------------------------------------ statements
+
+    def block(self, b: A.Block, new_scope: bool = True) -> ir.Block | None:
+        if new_scope:
+            self.scope = Scope(self.scope)
+        out = []
+        for s in b.stmts:
+            x = self.stmt(s)
+            if isinstance(x, tuple):
+                out.extend(x)
+            elif x is not None:
+                out.append(x)
+        if new_scope:
+            self.scope = self.scope.parent
+        return ir.Block(tuple(out), span=b.span)
+
+    def stmt(self, s: A.Stmt):
+        method = getattr(self, "stmt_" + type(s).__name__)
+        return method(s)
+
+    def stmt_Block(self, s: A.Block):
+        return self.block(s)
+
+    def stmt_EmptyStmt(self, s):
+        return None
+
+    def stmt_ExprStmt(self, s: A.ExprStmt):
+        x = self.expr(s.expr)
+        return None if x is None else ir.ExprStmt(x, span=s.span)
+
+    def stmt_DeclStmt(self, s: A.DeclStmt, for_init: bool = False):
+        d = s.decl
+        if isinstance(d, A.Typedef):
+            self.typedef(d, self.scope)
+            return None
+        if isinstance(d, A.StructDecl):
+            base = self.struct_def(d.struct, self.scope)
+            decls = d.declarators
+            modifiers = d.modifiers
+        else:
+            base = self.resolve_type(d.type)
+            decls = d.declarators
+            modifiers = d.modifiers
+        if base is None:
+            return None
+        out = []
+        for dec in decls:
+            local = self.local(modifiers, base, dec, for_init)
+            if local is not None:
+                out.append(local)
+        return tuple(out)
+
+    def local(self, modifiers, base: T.Type, dec: A.Declarator, for_init: bool) -> ir.Local | None:
+        t = self.array_type(base, dec.dims, dec.init, dec.span)
+        if t is None:
+            return None
+        if t == T.VOID:
+            self.error("bad-type", f"variable '{dec.name}' cannot be void", dec.span)
+            return None
+        if isinstance(t, (T.Texture, T.Sampler)) or isinstance(t, T.Object):
+            self.error("bad-local", f"'{t}' variables must be global", dec.span)
+            return None
+        if dec.annotations is not None:
+            self.error("bad-local", "local variables cannot have annotations", dec.span)
+        if dec.bindings:
+            self.error("bad-local", "local variables cannot have semantics or registers", dec.bindings[0].span)
+        existing = self.scope.values.get(dec.name)
+        if existing is not None:
+            if for_init or getattr(existing, "uid", None) in self.loop_vars:
+                # legacy effect scoping: a for-loop variable lives on after the loop
+                self.warning("loop-variable", f"'{dec.name}' is declared again; the most recent declaration is used",
+                             dec.span, Note("the earlier declaration is here", existing.span))
+            else:
+                self.error("redefinition", f"'{dec.name}' is already defined in this scope", dec.span,
+                           Note("the earlier definition is here", existing.span))
+                return None
+        storage = "const" if "const" in modifiers else "local"
+        var = ir.Variable(dec.name, t, storage, next(_uid), tuple(modifiers), span=dec.span)
+        init = None
+        if dec.init is not None:
+            init = self.initializer(dec.init, t)
+            if init is not None and storage == "const":
+                try:
+                    self.consts[var.uid] = fold(init, self.consts)
+                except NotConstant:
+                    pass
+        elif storage == "const":
+            self.error("const-init", f"constant '{dec.name}' needs an initial value", dec.span)
+        self.scope.values[dec.name] = var
+        if for_init:
+            self.loop_vars.add(var.uid)
+        return ir.Local(var, init, span=dec.span)
+
+
+    def cond_expr(self, e: A.Expr, what: str) -> ir.Expr | None:
+        x = self.expr(e)
+        if x is None:
+            return None
+        if not T.is_numeric(x.type):
+            self.error("bad-condition", f"the condition of {what} must be a scalar, not '{x.type}'", e.span)
+            return None
+        if not T.is_scalarish(x.type):
+            self.warning("truncation", f"implicit truncation of vector type: the condition of {what} uses '{x.type}'"
+                         " and only its first component is tested", e.span)
+        return self.convert_quiet(x, T.BOOL)
+
+    def convert_quiet(self, x: ir.Expr, target: T.Type) -> ir.Expr:
+        return x if x.type == target else ir.Convert(target, x, span=x.span)
+
+    def _attrs(self, attrs) -> tuple[str, ...]:
+        return tuple(a.name for a in attrs)
+
+    def stmt_If(self, s: A.If):
+        cond = self.cond_expr(s.cond, "'if'")
+        then = self.sub_stmt(s.then)
+        otherwise = self.sub_stmt(s.otherwise) if s.otherwise is not None else None
+        if cond is None:
+            return None
+        return ir.If(cond, then, otherwise, self._attrs(s.attributes), span=s.span)
+
+    def sub_stmt(self, s: A.Stmt) -> ir.Stmt:
+        """A statement in its own scope (an if branch or loop body)."""
+        self.scope = Scope(self.scope)
+        x = self.stmt(s)
+        self.scope = self.scope.parent
+        if isinstance(x, tuple):
+            return ir.Block(x, span=s.span)
+        return x if x is not None else ir.Block((), span=s.span)
+
+    def stmt_For(self, s: A.For):
+        # legacy HLSL: the init declaration belongs to the enclosing scope
+        if isinstance(s.init, A.DeclStmt):
+            init = self.stmt_DeclStmt(s.init, for_init=True) or ()
+        else:
+            x = self.stmt(s.init)
+            init = (x,) if x is not None else ()
+        cond = self.cond_expr(s.cond, "'for'") if s.cond is not None else None
+        step = self.expr(s.step) if s.step is not None else None
+        self.fn.loop_depth += 1
+        body = self.sub_stmt(s.body)
+        self.fn.loop_depth -= 1
+        return ir.For(tuple(init), cond, step, body, self._attrs(s.attributes), span=s.span)
+
+    def stmt_While(self, s: A.While):
+        cond = self.cond_expr(s.cond, "'while'")
+        self.fn.loop_depth += 1
+        body = self.sub_stmt(s.body)
+        self.fn.loop_depth -= 1
+        return None if cond is None else ir.While(cond, body, self._attrs(s.attributes), span=s.span)
+
+    def stmt_DoWhile(self, s: A.DoWhile):
+        self.fn.loop_depth += 1
+        body = self.sub_stmt(s.body)
+        self.fn.loop_depth -= 1
+        cond = self.cond_expr(s.cond, "'do-while'")
+        return None if cond is None else ir.DoWhile(body, cond, self._attrs(s.attributes), span=s.span)
+
+    def stmt_Switch(self, s: A.Switch):
+        x = self.expr(s.expr)
+        if x is None:
+            return None
+        if not (isinstance(x.type, T.Scalar) and (x.type.kind.is_int or x.type.kind is Kind.BOOL)):
+            if isinstance(x.type, T.Scalar):
+                x = ir.Convert(T.INT, x, span=x.span)
+            else:
+                self.error("bad-switch", f"'switch' needs an integer scalar, not '{x.type}'", s.expr.span)
+                return None
+        cases, seen = [], {}
+        self.fn.switch_depth += 1
+        self.scope = Scope(self.scope)
+        for c in s.cases:
+            value = None
+            if c.value is not None:
+                value = self.const_int(c.value, "a case label")
+                if value is not None and value in seen:
+                    self.error("duplicate-case", f"case {value} appears twice in this switch", c.value.span,
+                               Note("the first is here", seen[value]))
+                elif value is not None:
+                    seen[value] = c.value.span
+            elif None in seen:
+                self.error("duplicate-case", "this switch has two 'default' labels", c.span,
+                           Note("the first is here", seen[None]))
+            else:
+                seen[None] = c.span
+            body = []
+            for st in c.body:
+                y = self.stmt(st)
+                if isinstance(y, tuple):
+                    body.extend(y)
+                elif y is not None:
+                    body.append(y)
+            cases.append(ir.Case(value, tuple(body), span=c.span))
+        self.scope = self.scope.parent
+        self.fn.switch_depth -= 1
+        return ir.Switch(x, tuple(cases), self._attrs(s.attributes), span=s.span)
+
+    def stmt_Break(self, s):
+        if self.fn.loop_depth == 0 and self.fn.switch_depth == 0:
+            self.error("bad-break", "'break' outside a loop or switch", s.span)
+            return None
+        return ir.Break(span=s.span)
+
+    def stmt_Continue(self, s):
+        if self.fn.loop_depth == 0:
+            self.error("bad-continue", "'continue' outside a loop", s.span)
+            return None
+        return ir.Continue(span=s.span)
+
+    def stmt_Discard(self, s):
+        return ir.Discard(span=s.span)
+
+    def stmt_Return(self, s: A.Return):
+        ret = self.fn.decl.return_type
+        if s.value is None:
+            if ret != T.VOID:
+                self.error("missing-return", f"'{self.fn.decl.name}' must return a '{ret}'", s.span)
+                return None
+            return ir.Return(None, span=s.span)
+        x = self.expr(s.value)
+        if x is None:
+            return None
+        if ret == T.VOID:
+            self.error("bad-return", f"void function '{self.fn.decl.name}' cannot return a value", s.value.span)
+            return None
+        x = self.convert(x, ret, s.value.span)
+        return None if x is None else ir.Return(x, span=s.span)
+
+    # ------------------------------------------------------------------ expressions
+
+    def expr(self, e: A.Expr) -> ir.Expr | None:
+        """The typed IR of e, or None after reporting what is wrong."""
+        method = getattr(self, "expr_" + type(e).__name__, None)
+        if method is None:
+            self.error("bad-expression", f"{_describe(e)} cannot be used as a value here", e.span)
+            return None
+        return method(e)
+
+    def expr_IntLit(self, e: A.IntLit):
+        unsigned = "u" in e.text.lower()
+        if e.value > 0xFFFFFFFF:
+            self.error("bad-number", f"integer literal '{e.text}' is too large for 32 bits", e.span)
+            return None
+        if unsigned or e.value > 0x7FFFFFFF:
+            return ir.Const(T.UINT, e.value, span=e.span)
+        return ir.Const(T.INT, e.value, span=e.span)
+
+    def expr_FloatLit(self, e: A.FloatLit):
+        suffix = e.text[-1].lower()
+        kind = {"h": Kind.HALF, "l": Kind.DOUBLE}.get(suffix, Kind.FLOAT)
+        from .values import scalar_cast
+        return ir.Const(T.Scalar(kind), scalar_cast(e.value, kind), span=e.span)
+
+    def expr_BoolLit(self, e: A.BoolLit):
+        return ir.Const(T.BOOL, e.value, span=e.span)
+
+    def expr_StringLit(self, e: A.StringLit):
+        return ir.Const(T.STRING, e.value, span=e.span)
+
+    def expr_Name(self, e: A.Name):
+        sym = self.scope.lookup(e.id)
+        if sym is None:
+            if e.id in intrinsics.TABLE:
+                self.error("bad-expression", f"intrinsic '{e.id}' must be called", e.span)
+            else:
+                self.error("undeclared", f"undeclared identifier '{e.id}'{self.did_you_mean(e.id)}", e.span)
+            return None
+        if isinstance(sym, FunctionGroup):
+            self.error("bad-expression", f"function '{e.id}' must be called", e.span)
+            return None
+        return ir.VarRef(sym.type, sym, span=e.span)
+
+    def did_you_mean(self, name: str, functions: bool = False) -> str:
+        """`; did you mean 'x'?` naming the closest visible name (functions and intrinsics too)."""
+        names, s = set(), self.scope
+        while s is not None:
+            names.update(k for k, v in s.values.items() if isinstance(v, FunctionGroup) == functions)
+            s = s.parent
+        if functions:
+            names.update(intrinsics.TABLE)
+        return _suggest(name, sorted(names))
+
+    def expr_Comma(self, e: A.Comma):
+        xs = [self.expr(x) for x in e.exprs]
+        if None in xs:
+            return None
+        return ir.Comma(xs[-1].type, tuple(xs), span=e.span)
+
+    def expr_Unary(self, e: A.Unary):
+        x = self.expr(e.operand)
+        if x is None:
+            return None
+        if e.op in ("++", "--"):
+            return self.incdec(e.op, True, x, e)
+        if not T.is_numeric(x.type):
+            self.error("bad-operand", f"operator '{e.op}' cannot be applied to '{x.type}'", e.span)
+            return None
+        if e.op == "!":
+            return ir.Unary(T.with_kind(x.type, Kind.BOOL), "!", self.convert_quiet(x, T.with_kind(x.type, Kind.BOOL)),
+                            span=e.span)
+        kind = T.scalar_kind_for_arith(x.type.kind)
+        if e.op == "~" and not kind.is_int:
+            self.error("bad-operand", f"operator '~' needs an integer operand, not '{x.type}'", e.span)
+            return None
+        t = T.with_kind(x.type, kind)
+        return ir.Unary(t, e.op, self.convert_quiet(x, t), span=e.span)
+
+    def expr_Postfix(self, e: A.Postfix):
+        x = self.expr(e.operand)
+        if x is None:
+            return None
+        return self.incdec(e.op, False, x, e)
+
+    def incdec(self, op: str, prefix: bool, x: ir.Expr, e) -> ir.Expr | None:
+        if not T.is_numeric(x.type) or x.type.kind is Kind.BOOL:
+            self.error("bad-operand", f"operator '{op}' cannot be applied to '{x.type}'", e.span)
+            return None
+        if not self.check_lvalue(x, e.operand.span, f"'{op}'"):
+            return None
+        return ir.IncDec(x.type, op, prefix, x, span=e.span)
+
+    def binary_type(self, op: str, lt: T.Type, rt: T.Type, span) -> T.Type | None:
+        """The type both operands of an arithmetic, bitwise or comparison operator convert to."""
+        if not (T.is_numeric(lt) and T.is_numeric(rt)):
+            bad = lt if not T.is_numeric(lt) else rt
+            self.error("bad-operand", f"operator '{op}' cannot be applied to '{bad}'", span)
+            return None
+        kind = T.wider_kind(T.scalar_kind_for_arith(lt.kind), T.scalar_kind_for_arith(rt.kind))
+        if op in ("&&", "||"):
+            kind = Kind.BOOL
+        shape = self.common_shape(lt, rt, span)
+        if shape is None:
+            return None
+        return T.make_numeric(kind, shape)
+
+    def common_shape(self, lt: T.Type, rt: T.Type, span) -> tuple | None:
+        if T.is_scalarish(lt) and T.is_scalarish(rt):
+            return T.shape_of(lt) if len(T.shape_of(lt)) >= len(T.shape_of(rt)) else T.shape_of(rt)
+        if T.is_scalarish(lt):
+            return T.shape_of(rt)
+        if T.is_scalarish(rt):
+            return T.shape_of(lt)
+        ls, rs = T.shape_of(lt), T.shape_of(rt)
+        if len(ls) == len(rs):
+            shape = tuple(min(a, b) for a, b in zip(ls, rs))
+            if shape != ls or shape != rs:
+                self.warning("truncation", f"implicit truncation of vector type: '{lt}' and '{rt}' combine as "
+                             f"'{T.make_numeric(lt.kind, shape)}'", span)
+            return shape
+        vec, mat = (lt, rt) if isinstance(lt, T.Vector) else (rt, lt)
+        if 1 in (mat.rows, mat.cols):
+            n = min(vec.size, mat.rows * mat.cols)
+            if n != vec.size or n != mat.rows * mat.cols:
+                self.warning("truncation", f"implicit truncation of vector type: '{lt}' and '{rt}'", span)
+            return (n,)
+        self.error("bad-operand", f"cannot combine '{lt}' and '{rt}': a vector and a matrix", span)
+        return None
+
+    def expr_Binary(self, e: A.Binary):
+        left, right = self.expr(e.left), self.expr(e.right)
+        if left is None or right is None:
+            return None
+        return self.binary(e.op, left, right, e.span)
+
+    def binary(self, op: str, left: ir.Expr, right: ir.Expr, span) -> ir.Expr | None:
+        t = self.binary_type(op, left.type, right.type, span)
+        if t is None:
+            return None
+        if op in ("&", "|", "^", "<<", ">>") and not t.kind.is_int:
+            bad = left if not T.scalar_kind_for_arith(left.type.kind).is_int else right
+            self.error("bad-operand", f"operator '{op}' needs integer operands, not '{bad.type}'", bad.span)
+            return None
+        if op in ("<<", ">>"):
+            t = T.make_numeric(T.scalar_kind_for_arith(left.type.kind), T.shape_of(t))
+        lc = self.convert_operand(left, t, span)
+        rc = self.convert_operand(right, t if op not in ("<<", ">>") else T.with_kind(t, Kind.UINT if
+                                  right.type.kind is Kind.UINT else t.kind), span)
+        result = T.with_kind(t, Kind.BOOL) if op in ("==", "!=", "<", ">", "<=", ">=", "&&", "||") else t
+        return ir.Binary(result, op, lc, rc, span=span)
+
+    def convert_operand(self, x: ir.Expr, t: T.Type, span) -> ir.Expr:
+        """Operands were checked by binary_type; the truncation warning was given there."""
+        return x if x.type == t else ir.Convert(t, x, span=x.span)
+
+    def expr_Assign(self, e: A.Assign):
+        target, value = self.expr(e.target), self.expr(e.value)
+        if target is None or value is None:
+            return None
+        if not self.check_lvalue(target, e.target.span, "assignment"):
+            return None
+        if e.op == "=":
+            v = self.convert(value, target.type, e.value.span)
+            return None if v is None else ir.Assign(target.type, "=", target, v, span=e.span)
+        op = e.op[:-1]
+        combined = self.binary(op, target, value, e.span)
+        if combined is None:
+            return None
+        if T.conversion_rank(combined.type, target.type) is None:
+            self.error("bad-conversion", f"cannot implicitly convert from '{combined.type}' to '{target.type}'", e.span)
+            return None
+        return ir.Assign(target.type, e.op, target, combined.right, span=e.span)
+
+    def check_lvalue(self, x: ir.Expr, span, what: str) -> bool:
+        root, repeated = x, False
+        while True:
+            if isinstance(root, ir.Swizzle):
+                repeated = repeated or len(set(root.components)) != len(root.components)
+                root = root.base
+            elif isinstance(root, ir.MatrixSwizzle):
+                repeated = repeated or len(set(root.elements)) != len(root.elements)
+                root = root.base
+            elif isinstance(root, (ir.Index, ir.FieldRef)):
+                root = root.base
+            else:
+                break
+        if repeated:
+            self.error("bad-lvalue", f"{what}: a swizzle that repeats a component cannot be written", span)
+            return False
+        if not isinstance(root, ir.VarRef):
+            self.error("bad-lvalue", f"{what} needs a variable, not an expression", span)
+            return False
+        var = root.var
+        if var.storage == "const":
+            self.error("bad-lvalue", f"{what}: '{var.name}' is a constant", span,
+                       Note(f"'{var.name}' is declared here", var.span))
+            return False
+        if var.storage == "global":
+            self.error("bad-lvalue", f"{what}: global variable '{var.name}' is a parameter of the effect and "
+                       "implicitly constant; declare it 'static' to write it", span,
+                       Note(f"'{var.name}' is declared here", var.span))
+            return False
+        if var.storage == "param" and "uniform" in var.modifiers:
+            self.error("bad-lvalue", f"{what}: uniform parameter '{var.name}' is constant", span)
+            return False
+        return True
+
+    def expr_Conditional(self, e: A.Conditional):
+        c, a, b = self.expr(e.cond), self.expr(e.then), self.expr(e.otherwise)
+        if c is None or a is None or b is None:
+            return None
+        if not T.is_numeric(c.type):
+            self.error("bad-condition", f"the condition of '?:' must be numeric, not '{c.type}'", e.cond.span)
+            return None
+        if not (T.is_numeric(a.type) and T.is_numeric(b.type)):
+            if a.type == b.type:
+                return ir.Conditional(a.type, self.convert_quiet(c, T.BOOL), a, b, span=e.span) \
+                    if T.is_scalarish(c.type) else self._bad_select(e)
+            self.error("bad-operand", f"the two results of '?:' have different types: '{a.type}' and '{b.type}'", e.span)
+            return None
+        t = self.binary_type("?:", a.type, b.type, e.span)
+        if t is None:
+            return None
+        if not T.is_scalarish(c.type):
+            shape = self.common_shape(c.type, t, e.span)
+            if shape is None:
+                return None
+            t = T.make_numeric(t.kind, shape)
+        ct = T.with_kind(t, Kind.BOOL) if not T.is_scalarish(c.type) else T.BOOL
+        return ir.Conditional(t, self.convert_quiet(c, ct), self.convert_operand(a, t, e.span),
+                              self.convert_operand(b, t, e.span), span=e.span)
+
+    def _bad_select(self, e):
+        self.error("bad-operand", "a vector condition can only select between numeric values", e.span)
+        return None
+
+    def expr_Cast(self, e: A.Cast):
+        base = self.resolve_type(e.type)
+        if base is None:
+            return None
+        t = self.array_type(base, e.dims, None, e.span)
+        x = self.expr(e.operand)
+        if t is None or x is None:
+            return None
+        if x.type == t:
+            return x
+        if not T.explicit_cast_ok(x.type, t):
+            self.error("bad-cast", f"cannot cast from '{x.type}' to '{t}'", e.span)
+            return None
+        return ir.Convert(t, x, explicit=True, span=e.span)
+
+    def expr_Constructor(self, e: A.Constructor):
+        t = self.resolve_type(e.type)
+        if t is None:
+            return None
+        if not isinstance(t, (T.Scalar, T.Vector, T.Matrix)):
+            self.error("bad-constructor", f"'{t}' has no constructor", e.span)
+            return None
+        args = [self.expr(a) for a in e.args]
+        if None in args:
+            return None
+        for a, src in zip(args, e.args):
+            if not T.is_numeric(a.type):
+                self.error("bad-constructor", f"cannot build '{t}' from '{a.type}'", src.span)
+                return None
+        have, need = sum(T.components(a.type) for a in args), T.components(t)
+        if have != need:
+            self.error("bad-constructor", f"'{t}' takes {need} component{'s' if need != 1 else ''}, "
+                       f"not {have}", e.span)
+            return None
+        return ir.Construct(t, tuple(args), span=e.span)
+
+    def expr_Index(self, e: A.Index):
+        base, index = self.expr(e.obj), self.expr(e.index)
+        if base is None or index is None:
+            return None
+        bt = base.type
+        if isinstance(bt, T.Array):
+            elem, size = bt.element, bt.size
+        elif isinstance(bt, T.Vector):
+            elem, size = T.Scalar(bt.kind), bt.size
+        elif isinstance(bt, T.Matrix):
+            elem, size = (T.Vector(bt.kind, bt.cols) if bt.cols > 1 else T.Scalar(bt.kind)), bt.rows
+        else:
+            self.error("bad-index", f"'{bt}' cannot be indexed", e.span)
+            return None
+        if not (isinstance(index.type, T.Scalar) or T.is_scalarish(index.type)):
+            self.error("bad-index", f"an index must be a scalar, not '{index.type}'", e.index.span)
+            return None
+        if index.type.kind.is_float or index.type.kind is Kind.BOOL:
+            index = ir.Convert(T.INT, index, span=index.span)
+        try:
+            k = fold(index, self.consts)
+            if size is not None and not 0 <= int(k) < size:
+                self.error("bad-index", f"index {k} is out of bounds for '{bt}'", e.index.span)
+                return None
+        except NotConstant:
+            pass
+        return ir.Index(elem, base, index, span=e.span)
+
+    def expr_Member(self, e: A.Member):
+        base = self.expr(e.obj)
+        if base is None:
+            return None
+        bt = base.type
+        if isinstance(bt, T.Struct):
+            f = bt.field(e.name)
+            if f is None:
+                self.error("no-member", f"'{bt}' has no member '{e.name}'"
+                           f"{_suggest(e.name, [x.name for x in bt.fields])}", e.span)
+                return None
+            return ir.FieldRef(f.type, base, e.name, span=e.span)
+        if isinstance(bt, (T.Scalar, T.Vector)):
+            comps = _vector_swizzle(e.name, 1 if isinstance(bt, T.Scalar) else bt.size)
+            if isinstance(comps, str):
+                self.error("bad-swizzle", f"invalid swizzle '{e.name}' on '{bt}': {comps}", e.span)
+                return None
+            t = T.Scalar(bt.kind) if len(comps) == 1 else T.Vector(bt.kind, len(comps))
+            return ir.Swizzle(t, base, comps, span=e.span)
+        if isinstance(bt, T.Matrix):
+            elems = _matrix_swizzle(e.name, bt.rows, bt.cols)
+            if isinstance(elems, str):
+                self.error("bad-swizzle", f"invalid matrix swizzle '{e.name}' on '{bt}': {elems}", e.span)
+                return None
+            t = T.Scalar(bt.kind) if len(elems) == 1 else T.Vector(bt.kind, len(elems))
+            return ir.MatrixSwizzle(t, base, elems, span=e.span)
+        self.error("no-member", f"'{bt}' has no member '{e.name}'", e.span)
+        return None
+
+    def expr_Call(self, e: A.Call):
+        if isinstance(e.callee, A.Member):
+            return self.method_call(e)
+        if not isinstance(e.callee, A.Name):
+            self.error("bad-call", "only functions can be called", e.callee.span)
+            return None
+        args = [self.expr(a) for a in e.args]
+        if None in args:
+            return None
+        name = e.callee.id
+        sym = self.scope.lookup(name)
+        if isinstance(sym, FunctionGroup):
+            return self.user_call(sym, args, e)
+        if sym is not None:
+            self.error("bad-call", f"'{name}' is a variable of type '{sym.type}', not a function", e.callee.span)
+            return None
+        resolved = intrinsics.resolve(name, [a.type for a in args])
+        if resolved is None:
+            self.error("undeclared", f"undeclared function '{name}'{self.did_you_mean(name, functions=True)}",
+                       e.callee.span)
+            return None
+        if isinstance(resolved, intrinsics.NoMatch):
+            self.error("no-overload", resolved.message, e.span,
+                       *[Note(f"candidate: {c}") for c in resolved.candidates])
+            return None
+        return self.intrinsic_call(name, resolved, args, e)
+
+    def intrinsic_call(self, name, resolved: intrinsics.Resolved, args, e, obj=None):
+        conv = []
+        for a, pt, d, src in zip(args, resolved.param_types, resolved.directions, e.args):
+            if d != "in":
+                if not self.check_lvalue(a, src.span, f"'out' argument of '{name}'"):
+                    return None
+                conv.append(a if a.type == pt else ir.Convert(pt, a, span=a.span))
+            else:
+                c = self.convert(a, pt, src.span)
+                if c is None:
+                    return None
+                conv.append(c)
+        if obj is not None:
+            return ir.MethodCall(resolved.ret, obj, name, tuple(conv), resolved, span=e.span)
+        return ir.IntrinsicCall(resolved.ret, name, tuple(conv), resolved, span=e.span)
+
+    def method_call(self, e: A.Call):
+        obj = self.expr(e.callee.obj)
+        if obj is None:
+            return None
+        args = [self.expr(a) for a in e.args]
+        if None in args:
+            return None
+        resolved = intrinsics.resolve_method(obj.type, e.callee.name, [a.type for a in args])
+        if resolved is None:
+            names = [m for m, row in intrinsics.METHODS.items()
+                     if intrinsics.resolve_method(obj.type, m, []) is not None]
+            self.error("no-member", f"'{obj.type}' has no method '{e.callee.name}'"
+                       f"{_suggest(e.callee.name, names)}", e.callee.span)
+            return None
+        if isinstance(resolved, intrinsics.NoMatch):
+            self.error("no-overload", resolved.message, e.span,
+                       *[Note(f"candidate: {c}") for c in resolved.candidates])
+            return None
+        return self.intrinsic_call(e.callee.name, resolved, args, e, obj)
+
+    def user_call(self, group: FunctionGroup, args: list[ir.Expr], e: A.Call) -> ir.Expr | None:
+        viable = []
+        for decl in group.decls:
+            defaults = group.defaults.get(decl.uid, ())
+            n_required = sum(1 for d in defaults if d is None)
+            if not n_required <= len(args) <= len(decl.params):
+                continue
+            ranks = []
+            for a, p in zip(args, decl.params):
+                r = T.conversion_rank(a.type, p.type)
+                if r is None or (p.direction != "in" and T.conversion_rank(p.type, a.type) is None):
+                    break
+                ranks.append(r)
+            else:
+                viable.append((decl, tuple(ranks)))
+        arg_list = ", ".join(str(a.type) for a in args)
+        if not viable:
+            self.error("no-overload", f"no overload of '{group.name}' takes ({arg_list})", e.span,
+                       *[Note(f"candidate: {d.signature()}", d.span) for d in group.decls])
+            return None
+        best = [v for v in viable if not any(_dominates(o[1], v[1]) for o in viable if o is not v)]
+        if len(best) > 1:
+            self.error("ambiguous-call", f"ambiguous call to '{group.name}' with ({arg_list})", e.span,
+                       *[Note(f"candidate: {d.signature()}", d.span) for d, _ in best])
+            return None
+        decl = best[0][0]
+        conv = []
+        for a, p, src in zip(args, decl.params, e.args):
+            if p.direction != "in":
+                if not self.check_lvalue(a, src.span, f"'{p.direction}' argument '{p.name}'"):
+                    return None
+                conv.append(a if a.type == p.type else ir.Convert(p.type, a, span=a.span))
+            else:
+                c = self.convert(a, p.type, src.span)
+                if c is None:
+                    return None
+                conv.append(c)
+        defaults = group.defaults.get(decl.uid, ())
+        for k in range(len(args), len(decl.params)):
+            conv.append(defaults[k])
+        if self.fn is not None:
+            self.calls.setdefault(self.fn.decl.uid, []).append((decl, e.span))
+        return ir.Call(decl.return_type, decl, tuple(conv), span=e.span)
+
+    def expr_InitList(self, e: A.InitList):
+        self.error("bad-expression", "a braced list can only initialise a variable", e.span)
+        return None
+
+    def expr_AsmBlock(self, e: A.AsmBlock):
+        self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", e.span)
+        return None
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+def _split_numeric(name: str):
+    """`float4` -> ("float", 4, None); `half3x2` -> ("half", 3, 2); else (None, None, None)."""
+    for kind in sorted(T.SCALAR_NAMES, key=len, reverse=True):
+        if name.startswith(kind):
+            rest = name[len(kind):]
+            if len(rest) == 1 and rest in "1234":
+                return kind, int(rest), None
+            if len(rest) == 3 and rest[0] in "1234" and rest[1] == "x" and rest[2] in "1234":
+                return kind, int(rest[0]), int(rest[2])
+            return None, None, None
+    return None, None, None
+
+
+def _semantic(bindings) -> str | None:
+    return next((b.name for b in bindings if isinstance(b, A.Semantic)), None)
+
+
+def _leaves(e: A.InitList):
+    """The expressions of a braced list, nested lists flattened, in order (iteratively)."""
+    stack = [iter(e.items)]
+    while stack:
+        x = next(stack[-1], None)
+        if x is None:
+            stack.pop()
+        elif isinstance(x, A.InitList):
+            stack.append(iter(x.items))
+        else:
+            yield x
+
+
+def _count_leaves(e: A.InitList) -> int:
+    return sum(1 for _ in _leaves(e))
+
+
+def _vector_swizzle(name: str, size: int):
+    if not 1 <= len(name) <= 4:
+        return "a swizzle has 1 to 4 components"
+    for letters in VECTOR_SETS:
+        if all(c in letters for c in name):
+            comps = tuple(letters.index(c) for c in name)
+            if max(comps) >= size:
+                return f"component '{letters[max(comps)]}' is past the end of a {size}-component value"
+            return comps
+    return "use x, y, z, w or r, g, b, a, without mixing the two sets"
+
+
+def _matrix_swizzle(name: str, rows: int, cols: int):
+    import re
+    zero = re.fullmatch(r"(?:_m[0-3][0-3]){1,4}", name)
+    one = re.fullmatch(r"(?:_[1-4][1-4]){1,4}", name)
+    if zero:
+        elems = tuple((int(name[i + 2]), int(name[i + 3])) for i in range(0, len(name), 4))
+    elif one:
+        elems = tuple((int(name[i + 1]) - 1, int(name[i + 2]) - 1) for i in range(0, len(name), 3))
+    else:
+        return "use _m00 (zero-based) or _11 (one-based) elements, up to four"
+    for r, c in elems:
+        if r >= rows or c >= cols:
+            return f"element ({r}, {c}) is outside a {rows}x{cols} matrix"
+    return elems
+
+
+def _suggest(name: str, names) -> str:
+    import difflib
+    close = difflib.get_close_matches(name, list(names), n=1, cutoff=0.6)
+    if not close:
+        close = [n for n in names if n.lower() == name.lower()]
+    return f"; did you mean '{close[0]}'?" if close else ""
+
+
+def _dominates(a: tuple, b: tuple) -> bool:
+    return all(x <= y for x, y in zip(a, b)) and a != b
+
+
+def _always_returns(s) -> bool:
+    if isinstance(s, (ir.Return, ir.Discard)):
+        return True
+    if isinstance(s, ir.Block):
+        return any(_always_returns(x) for x in s.stmts)
+    if isinstance(s, ir.If):
+        return s.otherwise is not None and _always_returns(s.then) and _always_returns(s.otherwise)
+    if isinstance(s, ir.Switch):
+        return any(c.value is None for c in s.cases) and all(
+            any(_always_returns(x) for x in c.body) for c in s.cases if c.body)
+    if isinstance(s, (ir.For, ir.While)):
+        return getattr(s, "cond", None) is None and _always_returns(s.body)
+    if isinstance(s, ir.DoWhile):
+        return _always_returns(s.body)
+    return False
+
+
+def _describe(e: A.Expr) -> str:
+    return {"Compile": "a 'compile' expression", "SamplerStateBlock": "a 'sampler_state' block",
+            "TextureRef": "a texture reference '<...>'", "KeywordValue": f"the keyword '{getattr(e, 'word', '')}'",
+            }.get(type(e).__name__, "this expression")

@@ -1,0 +1,160 @@
+"""Entry points checked as the stage and profile a pass compiles them for.
+
+A function only becomes a vertex or pixel shader in a pass, so these checks run per pass: the
+varying signature (every input and output has a semantic the stage and shader model allow), a
+vertex shader writes a position, a pixel shader reads only what the vertex shader writes (matched
+by semantic) or system values, and the intrinsics reachable from the entry point are available in
+that stage and shader model (the intrinsic table's `stages` and `min_sm` columns).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import Note
+from ..source import Span
+from . import ir, semantics
+from . import types as T
+
+STAGE_NAMES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain",
+               "cs": "compute", "tx": "texture fill"}
+_ALTERNATIVES = {"tex1D": "tex1Dlod", "tex2D": "tex2Dlod", "tex3D": "tex3Dlod", "texCUBE": "texCUBElod",
+                 "tex2Dbias": "tex2Dlod", "tex2Dproj": "tex2Dlod", "Sample": "SampleLevel",
+                 "SampleBias": "SampleLevel", "SampleCmp": "SampleCmpLevelZero"}
+
+
+@dataclass(frozen=True)
+class Varying:
+    semantic: str
+    type: T.Type
+    name: str          # the parameter or member it comes from, for messages
+    span: Span | None
+
+
+def _profile_model(profile: str) -> float:
+    from .techniques import profile_model
+    return profile_model(profile) or 2.0
+
+
+class EntryChecker:
+    def __init__(self, checker, module: ir.Module):
+        self.c = checker
+        self.bodies = {f.decl.uid: f.body for f in module.functions}
+        self.reported: set = set()
+
+    def error(self, code, message, span, *notes):
+        key = (code, message, span.start if span else None)
+        if key in self.reported:
+            return
+        self.reported.add(key)
+        self.c.error(code, message, span, *notes)
+
+    def check_pass(self, shaders, where: str) -> None:
+        """shaders: (ShaderBinding, FunctionDecl) pairs of one pass."""
+        sigs = {}
+        for binding, decl in shaders:
+            sm = _profile_model(binding.profile)
+            ins, outs = self.signature(decl, binding.stage, sm)
+            self.stage_rules(decl, binding.stage, sm, binding.profile, where)
+            sigs[binding.stage] = (ins, outs, decl, sm)
+        if "vs" in sigs:
+            ins, outs, decl, _ = sigs["vs"]
+            if not any(semantics.writes_position(v.semantic) for v in outs):
+                self.error("no-position", f"vertex shader '{decl.name}' does not write a position: give an output "
+                           "the POSITION (or SV_Position) semantic", decl.span, Note(f"used by {where}"))
+        if "vs" in sigs and "ps" in sigs:
+            _, vs_outs, vs_decl, _ = sigs["vs"]
+            ps_ins, _, ps_decl, ps_sm = sigs["ps"]
+            written = {semantics.canonical(v.semantic) for v in vs_outs}
+            for v in ps_ins:
+                d = semantics.lookup(v.semantic)
+                if d is not None and (d.system or semantics.split(v.semantic)[0] == "POSITION"):
+                    continue
+                if semantics.canonical(v.semantic) not in written:
+                    self.error("unmatched-varying", f"pixel shader input '{v.name}' ({v.semantic}) is not written by "
+                               f"vertex shader '{vs_decl.name}'", v.span,
+                               Note(f"'{vs_decl.name}' writes: {', '.join(sorted(written)) or 'nothing'}", vs_decl.span),
+                               Note(f"in {where}"))
+
+    # ------------------------------------------------------------------ signatures
+
+    def signature(self, decl: ir.FunctionDecl, stage: str, sm: float) -> tuple[list[Varying], list[Varying]]:
+        ins: list[Varying] = []
+        outs: list[Varying] = []
+        for p in decl.params:
+            if "uniform" in p.modifiers:
+                continue
+            if isinstance(p.type, (T.Texture, T.Sampler)) or isinstance(p.type, T.Object) and \
+                    p.type.kind not in T.STREAM_KINDS:
+                self.error("entry-param", f"parameter '{p.name}' of entry point '{decl.name}' is a '{p.type}': "
+                           "mark it 'uniform' and bind it in 'compile'", p.span)
+                continue
+            found = self.flatten(p.type, p.semantic, p.name, p.span, decl)
+            if p.direction in ("in", "inout"):
+                ins += found
+            if p.direction in ("out", "inout"):
+                outs += found
+        if decl.return_type != T.VOID:
+            outs += self.flatten(decl.return_type, decl.return_semantic, "the return value", decl.span, decl)
+        for v in ins:
+            self.allowed(v, f"{stage}_in", sm, decl, stage)
+        for v in outs:
+            self.allowed(v, f"{stage}_out", sm, decl, stage)
+        return ins, outs
+
+    def flatten(self, t: T.Type, semantic: str | None, name: str, span, decl) -> list[Varying]:
+        if isinstance(t, T.Struct):
+            out = []
+            for f in t.fields:
+                out += self.flatten(f.type, f.semantic, f"{name}.{f.name}", span, decl)
+            return out
+        if semantic is None:
+            self.error("missing-semantic", f"{name if name.startswith('the') else repr(name)} of entry point "
+                       f"'{decl.name}' needs a semantic (for example : TEXCOORD0)", span)
+            return []
+        if isinstance(t, T.Array):
+            base, first = semantics.split(semantic)
+            return [Varying(f"{base}{first + k}", t.element, f"{name}[{k}]", span) for k in range(t.size or 0)]
+        return [Varying(semantic, t, name, span)]
+
+    def allowed(self, v: Varying, use: str, sm: float, decl, stage) -> None:
+        if stage not in ("vs", "ps"):
+            return
+        problem = semantics.allowed(v.semantic, use, sm)
+        if problem:
+            self.error("bad-semantic", f"semantic '{v.semantic}' of {v.name if v.name.startswith('the') else repr(v.name)}"
+                       f" {problem} ({STAGE_NAMES[stage]} shader '{decl.name}', shader model {sm:g})", v.span)
+
+    # ------------------------------------------------------------------ stage rules
+
+    def reachable(self, decl: ir.FunctionDecl) -> list[int]:
+        seen, order, stack = set(), [], [decl.uid]
+        while stack:
+            uid = stack.pop()
+            if uid in seen:
+                continue
+            seen.add(uid)
+            order.append(uid)
+            stack.extend(callee.uid for callee, _ in self.c.calls.get(uid, ()))
+        return order
+
+    def stage_rules(self, decl: ir.FunctionDecl, stage: str, sm: float, profile: str, where: str) -> None:
+        role = Note(f"in {STAGE_NAMES[stage]} shader '{decl.name}' ({profile}) of {where}")
+        for uid in self.reachable(decl):
+            body = self.bodies.get(uid)
+            if body is None:
+                continue
+            for node in ir.walk(body):
+                if isinstance(node, (ir.IntrinsicCall, ir.MethodCall)):
+                    row = node.resolved.intrinsic
+                    if row.stages is not None and stage not in row.stages:
+                        allowed = " and ".join(STAGE_NAMES[s] for s in sorted(row.stages))
+                        alt = _ALTERNATIVES.get(node.name)
+                        hint = f"; use {alt} with an explicit level of detail" if alt and stage != "ps" else ""
+                        self.error("wrong-stage", f"'{node.name}' is only available in {allowed} shaders{hint}",
+                                   node.span, role)
+                    elif sm < row.min_sm:
+                        self.error("needs-shader-model", f"'{node.name}' needs shader model {row.min_sm:g}; "
+                                   f"the profile is {profile}", node.span, role)
+                elif isinstance(node, ir.Discard) and stage != "ps":
+                    self.error("wrong-stage", "'discard' is only allowed in pixel shaders", node.span, role)

@@ -1,0 +1,554 @@
+"""THE intrinsic table: every HLSL intrinsic function and object method, one row each.
+
+A row gives the signatures in a small notation, the stages the intrinsic may be used in and the
+lowest shader model that has it.  Signatures are generic the way HLSL's are: in
+`T lerp(T a, T b, T s)` with `T = "f:A"`, T stands for any float scalar, vector or matrix, and the
+arguments bound to T are unified (the common shape, the widest component type) before each is
+converted, as Microsoft's compiler does.  The checker asks `resolve()`; later stages read the same
+row.  No intrinsic knowledge lives anywhere else.
+
+Type notation in signatures:
+    float, float2, int3, uint, bool4, float4x4, sampler2D, ...   concrete types
+    T, U, ...              a generic, declared per row as "class:shape"
+        class  f float-like   n numeric (int, uint, float)   i integer   u unsigned   b bool   a any
+        shape  S scalar   V vector   M matrix   Q square matrix   SV scalar or vector   A any
+               V3 / V4 a vector of exactly that size
+    bool<T> int<T> uint<T> float<T>   T's shape with another component type
+    elem<T>                a scalar of T's component type
+    transpose<T>           T with rows and columns swapped
+    out / inout            parameter direction
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+from . import types as T
+from .types import Kind, Rank, Type
+from .values import componentwise, scalar_cast
+
+PS = frozenset({"ps"})
+ANY_STAGE = None
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    type: str            # notation, parsed by the resolver
+    direction: str = "in"
+
+
+@dataclass(frozen=True)
+class Signature:
+    ret: str
+    params: tuple[Param, ...]
+    text: str
+
+
+@dataclass(frozen=True)
+class Intrinsic:
+    name: str
+    signatures: tuple[Signature, ...]
+    generics: tuple[tuple[str, str], ...] = ()
+    stages: frozenset[str] | None = ANY_STAGE   # None: every stage
+    min_sm: float = 2.0
+    method_of: str | None = None                # for object methods: "texture", "stream"
+    doc: str = ""
+
+    def generic(self, name: str) -> str | None:
+        return dict(self.generics).get(name)
+
+
+_SIG = re.compile(r"\s*(\S+)\s+(\w+)\s*\((.*)\)\s*$")
+
+
+def _parse_signature(text: str) -> Signature:
+    m = _SIG.match(text)
+    ret, _, params = m.groups()
+    out = []
+    for p in filter(None, (x.strip() for x in params.split(","))):
+        words = p.split()
+        direction = "in"
+        if words[0] in ("out", "inout"):
+            direction, words = words[0], words[1:]
+        out.append(Param(words[1], words[0], direction))
+    return Signature(ret, tuple(out), text)
+
+
+def _row(name: str, *sigs: str, stages=ANY_STAGE, min_sm: float = 2.0, method_of=None, doc="",
+         **generics: str) -> Intrinsic:
+    return Intrinsic(name, tuple(_parse_signature(s.replace("NAME", name)) for s in sigs),
+                     tuple(generics.items()), stages, min_sm, method_of, doc)
+
+
+def _unary_float(names: str, doc: str) -> list[Intrinsic]:
+    return [_row(n, "T NAME(T x)", T="f:A", doc=doc) for n in names.split()]
+
+
+# --------------------------------------------------------------------------- the table
+
+ROWS: list[Intrinsic] = [
+    _row("abs", "T NAME(T x)", T="n:A", doc="absolute value, per component"),
+    *_unary_float("acos asin atan cos cosh sin sinh tan tanh", "trigonometry, per component, radians"),
+    *_unary_float("exp exp2 log log10 log2 sqrt rsqrt", "exponentials and roots, per component"),
+    *_unary_float("ceil floor frac round trunc", "rounding; frac(x) = x - floor(x), round halves away from zero"),
+    *_unary_float("degrees radians saturate", "unit conversion; saturate clamps to [0, 1]"),
+    _row("rcp", "T NAME(T x)", T="f:A", min_sm=5.0, doc="1 / x"),
+    _row("all", "bool NAME(T x)", T="a:A", doc="true when every component is non-zero"),
+    _row("any", "bool NAME(T x)", T="a:A", doc="true when some component is non-zero"),
+    _row("atan2", "T NAME(T y, T x)", T="f:A", doc="arctangent of y/x in (-pi, pi]"),
+    _row("clamp", "T NAME(T x, T lo, T hi)", T="n:A", doc="min(max(x, lo), hi)"),
+    _row("clip", "void NAME(T x)", T="f:A", stages=PS, doc="discards the pixel when any component < 0"),
+    _row("cross", "T NAME(T a, T b)", T="f:V3", doc="cross product of 3-vectors"),
+    *[_row(n, "T NAME(T x)", T="f:A", stages=PS, doc="screen-space derivative")
+      for n in ("ddx", "ddy", "fwidth")],
+    *[_row(n, "T NAME(T x)", T="f:A", stages=PS, min_sm=5.0, doc="screen-space derivative")
+      for n in ("ddx_coarse", "ddx_fine", "ddy_coarse", "ddy_fine")],
+    _row("determinant", "elem<T> NAME(T m)", T="f:Q", doc="determinant of a square matrix"),
+    _row("distance", "elem<T> NAME(T a, T b)", T="f:SV", doc="length(a - b)"),
+    _row("dot", "elem<T> NAME(T a, T b)", T="n:SV", doc="dot product"),
+    _row("faceforward", "T NAME(T n, T i, T ng)", T="f:SV", doc="-n * sign(dot(i, ng))"),
+    _row("fmod", "T NAME(T a, T b)", T="f:A", doc="remainder with the sign of a (truncating)"),
+    _row("frexp", "T NAME(T x, out T e)", T="f:A", doc="mantissa in [0.5, 1) and exponent"),
+    *[_row(n, "bool<T> NAME(T x)", T="f:A", doc="floating-point class tests")
+      for n in ("isfinite", "isinf", "isnan")],
+    _row("ldexp", "T NAME(T x, T e)", T="f:A", doc="x * 2^e"),
+    _row("length", "elem<T> NAME(T v)", T="f:SV", doc="Euclidean length"),
+    _row("lerp", "T NAME(T a, T b, T s)", T="f:A", doc="a + s * (b - a)"),
+    _row("lit", "float4 NAME(float n_dot_l, float n_dot_h, float m)",
+         doc="(1, max(n.l, 0), n.l < 0 || n.h < 0 ? 0 : pow(n.h, m), 1)"),
+    _row("mad", "T NAME(T a, T b, T c)", T="n:A", doc="a * b + c"),
+    _row("max", "T NAME(T a, T b)", T="n:A", doc="per-component maximum"),
+    _row("min", "T NAME(T a, T b)", T="n:A", doc="per-component minimum"),
+    _row("modf", "T NAME(T x, out T ip)", T="f:A", doc="fractional part with the sign of x; integer part out"),
+    _row("mul", "R NAME(A a, B b)", doc="matrix product in HLSL's row-vector convention (special-cased)"),
+    _row("noise", "float NAME(T x)", T="f:V", stages=frozenset({"tx"}),
+         doc="Perlin noise: only in texture fill functions (tx_1_0)"),
+    _row("normalize", "T NAME(T v)", T="f:SV", doc="v / length(v)"),
+    _row("pow", "T NAME(T x, T y)", T="f:A", doc="x^y"),
+    _row("reflect", "T NAME(T i, T n)", T="f:SV", doc="i - 2 n dot(n, i)"),
+    _row("refract", "T NAME(T i, T n, elem<T> eta)", T="f:SV", doc="refraction vector, 0 past the critical angle"),
+    _row("sign", "int<T> NAME(T x)", T="n:A", doc="-1, 0 or 1 per component"),
+    _row("sincos", "void NAME(T x, out T s, out T c)", T="f:A", doc="sine and cosine at once"),
+    _row("smoothstep", "T NAME(T lo, T hi, T x)", T="f:A", doc="Hermite interpolation between lo and hi"),
+    _row("step", "T NAME(T y, T x)", T="f:A", doc="x >= y ? 1 : 0"),
+    _row("transpose", "transpose<T> NAME(T m)", T="a:M", doc="rows become columns"),
+    _row("asfloat", "float<T> NAME(T x)", T="n:A", doc="reinterpret the bits as float"),
+    _row("asint", "int<T> NAME(T x)", T="n:A", min_sm=4.0, doc="reinterpret the bits as int"),
+    _row("asuint", "uint<T> NAME(T x)", T="n:A", min_sm=4.0, doc="reinterpret the bits as uint"),
+    _row("countbits", "uint<T> NAME(T x)", T="i:A", min_sm=5.0, doc="number of set bits"),
+    _row("firstbithigh", "T NAME(T x)", T="i:A", min_sm=5.0, doc="index of the highest set bit"),
+    _row("firstbitlow", "T NAME(T x)", T="i:A", min_sm=5.0, doc="index of the lowest set bit"),
+    _row("reversebits", "T NAME(T x)", T="u:A", min_sm=5.0, doc="bit order reversed"),
+    _row("f16tof32", "float<T> NAME(T x)", T="u:A", min_sm=5.0, doc="half-precision bits to float"),
+    _row("f32tof16", "uint<T> NAME(T x)", T="f:A", min_sm=5.0, doc="float to half-precision bits"),
+    _row("D3DCOLORtoUBYTE4", "int4 NAME(float4 c)", doc="a D3DCOLOR to bytes: (int4)(c.zyxw * 255.001953)"),
+    # ---- DX9 texture sampling: implicit derivatives only in pixel shaders
+    _row("tex1D", "float4 NAME(sampler1D s, float t)", "float4 NAME(sampler1D s, float t, float dx, float dy)", stages=PS),
+    _row("tex1Dbias", "float4 NAME(sampler1D s, float4 t)", stages=PS),
+    _row("tex1Dgrad", "float4 NAME(sampler1D s, float t, float dx, float dy)"),
+    _row("tex1Dlod", "float4 NAME(sampler1D s, float4 t)", min_sm=3.0),
+    _row("tex1Dproj", "float4 NAME(sampler1D s, float4 t)", stages=PS),
+    _row("tex2D", "float4 NAME(sampler2D s, float2 t)", "float4 NAME(sampler2D s, float2 t, float2 dx, float2 dy)", stages=PS),
+    _row("tex2Dbias", "float4 NAME(sampler2D s, float4 t)", stages=PS),
+    _row("tex2Dgrad", "float4 NAME(sampler2D s, float2 t, float2 dx, float2 dy)"),
+    _row("tex2Dlod", "float4 NAME(sampler2D s, float4 t)", min_sm=3.0),
+    _row("tex2Dproj", "float4 NAME(sampler2D s, float4 t)", stages=PS),
+    _row("tex3D", "float4 NAME(sampler3D s, float3 t)", "float4 NAME(sampler3D s, float3 t, float3 dx, float3 dy)", stages=PS),
+    _row("tex3Dbias", "float4 NAME(sampler3D s, float4 t)", stages=PS),
+    _row("tex3Dgrad", "float4 NAME(sampler3D s, float3 t, float3 dx, float3 dy)"),
+    _row("tex3Dlod", "float4 NAME(sampler3D s, float4 t)", min_sm=3.0),
+    _row("tex3Dproj", "float4 NAME(sampler3D s, float4 t)", stages=PS),
+    _row("texCUBE", "float4 NAME(samplerCUBE s, float3 t)", "float4 NAME(samplerCUBE s, float3 t, float3 dx, float3 dy)", stages=PS),
+    _row("texCUBEbias", "float4 NAME(samplerCUBE s, float4 t)", stages=PS),
+    _row("texCUBEgrad", "float4 NAME(samplerCUBE s, float3 t, float3 dx, float3 dy)"),
+    _row("texCUBElod", "float4 NAME(samplerCUBE s, float4 t)", min_sm=3.0),
+    _row("texCUBEproj", "float4 NAME(samplerCUBE s, float4 t)", stages=PS),
+    # ---- DX10 texture object methods; C is the texture's coordinate type, L its texel load
+    #      coordinate, O its offset and E its element type (see `method_types`)
+    _row("Sample", "E NAME(SamplerState s, C t)", "E NAME(SamplerState s, C t, O offset)",
+         stages=PS, min_sm=4.0, method_of="texture"),
+    _row("SampleLevel", "E NAME(SamplerState s, C t, float lod)", "E NAME(SamplerState s, C t, float lod, O offset)",
+         min_sm=4.0, method_of="texture"),
+    _row("SampleBias", "E NAME(SamplerState s, C t, float bias)", "E NAME(SamplerState s, C t, float bias, O offset)",
+         stages=PS, min_sm=4.0, method_of="texture"),
+    _row("SampleGrad", "E NAME(SamplerState s, C t, G dx, G dy)", "E NAME(SamplerState s, C t, G dx, G dy, O offset)",
+         min_sm=4.0, method_of="texture"),
+    _row("SampleCmp", "float NAME(SamplerComparisonState s, C t, float cmp)",
+         "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", stages=PS, min_sm=4.0, method_of="texture"),
+    _row("SampleCmpLevelZero", "float NAME(SamplerComparisonState s, C t, float cmp)",
+         "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", min_sm=4.0, method_of="texture"),
+    _row("Load", "E NAME(L location)", "E NAME(L location, O offset)", min_sm=4.0, method_of="texture"),
+    _row("Gather", "float4 NAME(SamplerState s, C t)", "float4 NAME(SamplerState s, C t, O offset)",
+         min_sm=4.1, method_of="texture"),
+    _row("GetDimensions", "void NAME(out W width)", min_sm=4.0, method_of="texture",
+         doc="the texture's size; argument lists depend on the texture kind (see `dimension_signatures`)"),
+    # ---- geometry-shader streams
+    _row("Append", "void NAME(E v)", method_of="stream"),
+    _row("RestartStrip", "void NAME()", method_of="stream"),
+]
+
+TABLE: dict[str, Intrinsic] = {r.name: r for r in ROWS if r.method_of is None}
+METHODS: dict[str, Intrinsic] = {r.name: r for r in ROWS if r.method_of is not None}
+
+
+# --------------------------------------------------------------------------- texture methods
+
+# coordinate size for sampling, load-coordinate size, offset size, derivative size
+_TEXTURE_COORDS = {
+    1: (1, 2, 1, 1), "1darray": (2, 3, 1, 1), 2: (2, 3, 2, 2), "2darray": (3, 4, 2, 2),
+    3: (3, 4, 3, 3), "cube": (3, None, None, 3), "cubearray": (4, None, None, 3),
+    "2dms": (None, 2, 2, None), "2dmsarray": (None, 3, 2, None), "buffer": (None, 1, None, None),
+}
+
+
+def _vec(kind: Kind, n: int | None) -> Type | None:
+    if n is None:
+        return None
+    return T.Scalar(kind) if n == 1 else T.Vector(kind, n)
+
+
+def method_types(tex: T.Texture) -> dict[str, Type | None]:
+    """What C, L, O, G and E stand for on this texture."""
+    coords = _TEXTURE_COORDS.get(tex.dim, (2, 3, 2, 2))
+    element = tex.element or T.Vector(Kind.FLOAT, 4)
+    return {"C": _vec(Kind.FLOAT, coords[0]), "L": _vec(Kind.INT, coords[1]),
+            "O": _vec(Kind.INT, coords[2]), "G": _vec(Kind.FLOAT, coords[3]), "E": element}
+
+
+def dimension_signatures(tex: T.Texture) -> list[Signature]:
+    """GetDimensions's argument lists for a texture kind: sizes out, optionally a mip level in."""
+    dims = {1: ["width"], "1darray": ["width", "elements"], 2: ["width", "height"],
+            "2darray": ["width", "height", "elements"], 3: ["width", "height", "depth"],
+            "cube": ["width", "height"], "cubearray": ["width", "height", "elements"],
+            "2dms": ["width", "height", "samples"], "2dmsarray": ["width", "height", "elements", "samples"],
+            "buffer": ["width"]}.get(tex.dim, ["width", "height"])
+    sigs = [Signature("void", tuple(Param(d, "W", "out") for d in dims), f"void GetDimensions({dims})")]
+    if tex.dim not in ("buffer", "2dms", "2dmsarray"):
+        outs = tuple(Param(d, "W", "out") for d in dims) + (Param("levels", "W", "out"),)
+        sigs.append(Signature("void", (Param("mip", "uint"),) + outs, "void GetDimensions(mip, ...)"))
+    return sigs
+
+
+# --------------------------------------------------------------------------- resolution
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """One intrinsic call made concrete: the parameter types the arguments convert to."""
+
+    intrinsic: Intrinsic
+    signature: Signature
+    param_types: tuple[Type, ...]
+    directions: tuple[str, ...]
+    ret: Type
+    ranks: tuple[Rank, ...]
+
+
+@dataclass(frozen=True)
+class NoMatch:
+    message: str
+    candidates: tuple[str, ...] = field(default=())
+
+
+_CLASS_OK = {
+    "f": lambda k: k.is_float, "n": lambda k: k is not Kind.BOOL, "i": lambda k: k.is_int,
+    "u": lambda k: k in T.UNSIGNED_KINDS, "b": lambda k: k is Kind.BOOL, "a": lambda k: True,
+}
+_CLASS_DEFAULT = {"f": Kind.FLOAT, "n": Kind.FLOAT, "i": Kind.INT, "u": Kind.UINT, "b": Kind.BOOL, "a": Kind.FLOAT}
+
+
+@lru_cache(maxsize=None)
+def concrete_type(name: str) -> Type | None:
+    """A concrete type written in a signature (`float2`, `sampler2D`, ...), or None."""
+    if name == "void":
+        return T.VOID
+    if name in T.SAMPLER_DIMS:
+        return T.Sampler(name)
+    m = re.fullmatch(r"(bool|int|uint|half|float|double)(?:([1-4])(?:x([1-4]))?)?", name)
+    if not m:
+        return None
+    kind = T.SCALAR_NAMES[m.group(1)]
+    if m.group(3):
+        return T.Matrix(kind, int(m.group(2)), int(m.group(3)))
+    if m.group(2):
+        return T.Vector(kind, int(m.group(2)))
+    return T.Scalar(kind)
+
+
+def _shape_ok(shape: str, t: Type) -> bool:
+    if shape == "A":
+        return True
+    if shape == "S":
+        return T.is_scalarish(t)
+    if shape == "SV":
+        return isinstance(t, (T.Scalar, T.Vector)) or T.is_scalarish(t)
+    if shape == "V":
+        return isinstance(t, T.Vector) or T.is_scalarish(t)
+    if shape in ("V3", "V4"):
+        return isinstance(t, T.Vector) and t.size >= int(shape[1]) or T.is_scalarish(t)
+    if shape in ("M", "Q"):
+        return isinstance(t, T.Matrix)
+    return False
+
+
+def _unify(spec: str, args: list[Type]) -> Type | str:
+    """The type a generic stands for, given the arguments bound to it (or an error message)."""
+    cls, shape = spec.split(":")
+    if not all(T.is_numeric(a) for a in args):
+        bad = next(a for a in args if not T.is_numeric(a))
+        return f"'{bad}' is not a numeric type"
+    kind = args[0].kind
+    for a in args[1:]:
+        kind = T.wider_kind(kind, a.kind)
+    if not _CLASS_OK[cls](kind):
+        kind = Kind.INT if cls == "n" and kind is Kind.BOOL else _CLASS_DEFAULT[cls]
+    mats = [a for a in args if isinstance(a, T.Matrix) and not T.is_scalarish(a)]
+    vecs = [a for a in args if isinstance(a, T.Vector) and not T.is_scalarish(a)]
+    if mats:
+        if vecs:
+            return "vectors and matrices cannot be mixed here"
+        rows, cols = min(m.rows for m in mats), min(m.cols for m in mats)
+        result = T.Matrix(kind, rows, cols)
+    elif vecs:
+        result = T.Vector(kind, min(v.size for v in vecs))
+    elif shape in ("M", "Q"):
+        return "a matrix is required"
+    else:
+        result = T.Scalar(kind)
+    if shape == "V3":
+        result = T.Vector(kind, 3)
+    elif shape == "V4":
+        result = T.Vector(kind, 4)
+    elif shape == "V" and isinstance(result, T.Scalar):
+        result = T.Vector(kind, 1) if all(isinstance(a, T.Vector) for a in args) else result
+    if shape == "Q" and isinstance(result, T.Matrix) and result.rows != result.cols:
+        return "a square matrix is required"
+    if not all(_shape_ok(shape, a) for a in args):
+        return {"S": "a scalar is required", "SV": "a scalar or vector is required",
+                "V": "a vector is required", "V3": "a 3-component vector is required",
+                "V4": "a 4-component vector is required", "M": "a matrix is required",
+                "Q": "a square matrix is required"}[shape]
+    return result
+
+
+def _derived(notation: str, bound: dict[str, Type], extra: dict[str, Type | None]) -> Type | None:
+    m = re.fullmatch(r"(\w+)<(\w+)>", notation)
+    if m:
+        op, name = m.groups()
+        base = bound.get(name)
+        if base is None:
+            return None
+        if op == "elem":
+            return T.Scalar(base.kind)
+        if op == "transpose":
+            return T.Matrix(base.kind, base.cols, base.rows)
+        return T.with_kind(base, {"bool": Kind.BOOL, "int": Kind.INT, "uint": Kind.UINT, "float": Kind.FLOAT}[op])
+    if notation in bound:
+        return bound[notation]
+    if notation in extra:
+        return extra[notation]
+    return concrete_type(notation)
+
+
+def _try_signature(row: Intrinsic, sig: Signature, args: list[Type],
+                   extra: dict[str, Type | None]) -> Resolved | str:
+    if len(args) != len(sig.params):
+        return f"takes {len(sig.params)} argument{'s' if len(sig.params) != 1 else ''}"
+    bound: dict[str, Type] = {}
+    groups: dict[str, list[Type]] = {}
+    for p, a in zip(sig.params, args):
+        if row.generic(p.type):
+            groups.setdefault(p.type, []).append(a)
+    for name, group in groups.items():
+        u = _unify(row.generic(name), group)
+        if isinstance(u, str):
+            return u
+        bound[name] = u
+    if "W" in extra or any(p.type == "W" for p in sig.params):
+        w = [a for p, a in zip(sig.params, args) if p.type == "W"]
+        bound["W"] = w[0] if w and isinstance(w[0], T.Scalar) and w[0].kind in (Kind.UINT, Kind.FLOAT, Kind.INT) else T.UINT
+    ptypes, ranks = [], []
+    for p, a in zip(sig.params, args):
+        pt = _derived(p.type, bound, extra)
+        if pt is None:
+            return f"has no '{p.name}' argument for this object"
+        rank = T.conversion_rank(a, pt)
+        if rank is None:
+            return f"cannot convert argument '{p.name}' from '{a}' to '{pt}'"
+        if p.direction != "in" and T.conversion_rank(pt, a) is None:
+            return f"cannot convert '{pt}' back to '{a}' for out argument '{p.name}'"
+        ptypes.append(pt)
+        ranks.append(rank)
+    ret = _derived(sig.ret, bound, extra)
+    return Resolved(row, sig, tuple(ptypes), tuple(p.direction for p in sig.params), ret, tuple(ranks))
+
+
+def _better(a: Resolved, b: Resolved) -> bool:
+    return all(x <= y for x, y in zip(a.ranks, b.ranks)) and a.ranks != b.ranks
+
+
+def _pick(row: Intrinsic, sigs, args, extra) -> Resolved | NoMatch:
+    found, reasons = [], []
+    for sig in sigs:
+        r = _try_signature(row, sig, args, extra)
+        (found if isinstance(r, Resolved) else reasons).append(r)
+    if not found:
+        arg_list = ", ".join(str(a) for a in args)
+        same_count = [r for sig, r in zip(sigs, reasons) if len(sig.params) == len(args)]
+        why = same_count[0] if len(same_count) == 1 else reasons[0] if len(reasons) == 1 else \
+            f"no overload takes {len(args)} argument{'s' if len(args) != 1 else ''}"
+        return NoMatch(f"no matching overload of '{row.name}' for ({arg_list}): {why}",
+                       tuple(s.text for s in sigs))
+    best = [r for r in found if not any(_better(o, r) for o in found if o is not r)]
+    return best[0]
+
+
+def resolve(name: str, args: list[Type]) -> Resolved | NoMatch | None:
+    """A free intrinsic call; None when `name` is not an intrinsic."""
+    row = TABLE.get(name)
+    if row is None:
+        return None
+    if name == "mul":
+        return _resolve_mul(row, args)
+    return _pick(row, row.signatures, args, {})
+
+
+def resolve_method(obj: Type, name: str, args: list[Type]) -> Resolved | NoMatch | None:
+    """`obj.name(args)` for texture and stream objects; None when obj has no such method."""
+    row = METHODS.get(name)
+    if row is None:
+        return None
+    if isinstance(obj, T.Texture) and row.method_of == "texture":
+        sigs = dimension_signatures(obj) if name == "GetDimensions" else row.signatures
+        return _pick(row, sigs, args, method_types(obj))
+    if isinstance(obj, T.Object) and obj.kind in T.STREAM_KINDS and row.method_of == "stream":
+        return _pick(row, row.signatures, args, {"E": obj.element})
+    return None
+
+
+def _resolve_mul(row: Intrinsic, args: list[Type]) -> Resolved | NoMatch:
+    """mul(a, b) in the row-vector convention: vector * matrix uses the vector as a row."""
+    if len(args) != 2 or not all(T.is_numeric(a) for a in args):
+        return NoMatch("'mul' takes two numeric arguments (scalars, vectors or matrices)",
+                       ("mul(a, b)",))
+    a, b = args
+    kind = T.scalar_kind_for_arith(T.wider_kind(a.kind, b.kind))
+    sig = row.signatures[0]
+
+    def done(pa: Type, pb: Type, ret: Type) -> Resolved | NoMatch:
+        ra, rb = T.conversion_rank(a, pa), T.conversion_rank(b, pb)
+        if ra is None or rb is None:
+            return NoMatch(f"'mul' cannot multiply '{a}' by '{b}'", ("mul(a, b)",))
+        return Resolved(row, sig, (pa, pb), ("in", "in"), ret, (ra, rb))
+
+    if T.is_scalarish(a) or T.is_scalarish(b):
+        other = b if T.is_scalarish(a) else a
+        shape = T.with_kind(other, kind) if not T.is_scalarish(other) else T.Scalar(kind)
+        pa = T.Scalar(kind) if T.is_scalarish(a) else shape
+        pb = T.Scalar(kind) if T.is_scalarish(b) else shape
+        return done(pa, pb, shape)
+    if isinstance(a, T.Vector) and isinstance(b, T.Vector):
+        n = min(a.size, b.size)
+        return done(T.Vector(kind, n), T.Vector(kind, n), T.Scalar(kind))
+    if isinstance(a, T.Vector) and isinstance(b, T.Matrix):
+        n = min(a.size, b.rows)
+        return done(T.Vector(kind, n), T.Matrix(kind, n, b.cols), _vec(kind, b.cols))
+    if isinstance(a, T.Matrix) and isinstance(b, T.Vector):
+        n = min(a.cols, b.size)
+        return done(T.Matrix(kind, a.rows, n), T.Vector(kind, n), _vec(kind, a.rows))
+    n = min(a.cols, b.rows)
+    ret = T.Matrix(kind, a.rows, b.cols) if a.rows > 1 or b.cols > 1 else T.Scalar(kind)
+    return done(T.Matrix(kind, a.rows, n), T.Matrix(kind, n, b.cols), ret)
+
+
+# --------------------------------------------------------------------------- constant folding
+# How an intrinsic is evaluated when every argument is a constant (initialisers, annotations,
+# array sizes).  Component-wise rows list a scalar function; the others a function of the call.
+
+def _round_half_away(x: float) -> float:
+    return math.floor(x + 0.5) if x >= 0 else -math.floor(-x + 0.5)
+
+
+def _smoothstep(lo: float, hi: float, x: float) -> float:
+    t = min(max((x - lo) / (hi - lo), 0.0), 1.0)
+    return t * t * (3 - 2 * t)
+
+
+_SCALAR_FOLD: dict[str, object] = {
+    "abs": abs, "acos": math.acos, "asin": math.asin, "atan": math.atan, "cos": math.cos,
+    "cosh": math.cosh, "sin": math.sin, "sinh": math.sinh, "tan": math.tan, "tanh": math.tanh,
+    "exp": math.exp, "exp2": lambda x: 2.0 ** x, "log": math.log, "log10": math.log10,
+    "log2": math.log2, "sqrt": math.sqrt, "rsqrt": lambda x: 1 / math.sqrt(x),
+    "ceil": lambda x: float(math.ceil(x)), "floor": lambda x: float(math.floor(x)),
+    "frac": lambda x: x - math.floor(x), "round": _round_half_away, "trunc": lambda x: float(math.trunc(x)),
+    "degrees": math.degrees, "radians": math.radians, "saturate": lambda x: min(max(x, 0.0), 1.0),
+    "rcp": lambda x: 1 / x, "atan2": math.atan2, "clamp": lambda x, lo, hi: min(max(x, lo), hi),
+    "fmod": math.fmod, "ldexp": lambda x, e: x * 2.0 ** e, "lerp": lambda a, b, s: a + s * (b - a),
+    "mad": lambda a, b, c: a * b + c, "max": max, "min": min, "pow": math.pow,
+    "sign": lambda x: (x > 0) - (x < 0), "smoothstep": _smoothstep,
+    "step": lambda y, x: 1.0 if x >= y else 0.0,
+}
+
+
+def _components(value) -> list:
+    if isinstance(value, tuple):
+        return [c for v in value for c in _components(v)]
+    return [value]
+
+
+def _dot(call, args):
+    return sum(x * y for x, y in zip(_components(args[0]), _components(args[1])))
+
+
+def _length(call, args):
+    return math.sqrt(sum(x * x for x in _components(args[0])))
+
+
+def _normalize(call, args):
+    n = _length(call, args)
+    if isinstance(args[0], tuple):
+        return tuple(x / n for x in args[0])
+    return args[0] / n
+
+
+def _cross(call, args):
+    (a0, a1, a2), (b0, b1, b2) = args
+    return (a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0)
+
+
+def _transpose(call, args):
+    return tuple(zip(*args[0]))
+
+
+def _all_any(test):
+    return lambda call, args: test(bool(c) for c in _components(args[0]))
+
+
+def _cast_result(call, value):
+    t = call.type
+    if isinstance(t, T.Scalar):
+        return scalar_cast(value, t.kind)
+    return componentwise(lambda c: scalar_cast(c, t.kind), t, value)
+
+
+def _componentwise_fold(fn):
+    def run(call, args):
+        t = call.resolved.param_types[0]
+        return _cast_result(call, componentwise(fn, t, *args))
+    return run
+
+
+CONSTANT_FOLD = {name: _componentwise_fold(fn) for name, fn in _SCALAR_FOLD.items()}
+CONSTANT_FOLD.update({
+    "dot": lambda c, a: _cast_result(c, _dot(c, a)),
+    "length": lambda c, a: _cast_result(c, _length(c, a)),
+    "distance": lambda c, a: _cast_result(c, math.dist(_components(a[0]), _components(a[1]))),
+    "normalize": lambda c, a: _cast_result(c, _normalize(c, a)),
+    "cross": lambda c, a: _cast_result(c, _cross(c, a)),
+    "transpose": lambda c, a: _cast_result(c, _transpose(c, a)),
+    "all": _all_any(all), "any": _all_any(any),
+})

@@ -1,0 +1,342 @@
+"""The typed IR the checker produces and lowering consumes.
+
+Every expression carries its HLSL type and the span it came from.  Implicit conversions are
+explicit `Convert` nodes, intrinsic calls name their resolved row and overload, and names are
+resolved to symbols, so no later stage repeats a decision the checker made.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Union
+
+from ..source import Span
+from . import types as T
+from .intrinsics import Resolved
+
+
+def _span():
+    return field(default=None, compare=False, repr=False, kw_only=True)
+
+
+# --------------------------------------------------------------------------- symbols
+
+
+@dataclass(frozen=True)
+class Variable:
+    """A global, local or parameter.  `uid` tells apart variables of one name."""
+
+    name: str
+    type: T.Type
+    storage: str                  # "global" (a parameter), "static", "const", "local", "param"
+    uid: int
+    modifiers: tuple[str, ...] = ()
+    semantic: str | None = None
+    direction: str = "in"         # for parameters: in, out, inout
+    row_major: bool = False       # matrix layout of uploaded data (row_major / pack_matrix)
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class FunctionDecl:
+    """A function's signature: what calls refer to (the body may come later)."""
+
+    name: str
+    return_type: T.Type
+    params: tuple[Variable, ...]
+    return_semantic: str | None
+    uid: int
+    attributes: tuple[tuple[str, tuple], ...] = ()
+    span: Span | None = _span()
+
+    def signature(self) -> str:
+        params = ", ".join(f"{'' if p.direction == 'in' else p.direction + ' '}{p.type} {p.name}"
+                           for p in self.params)
+        return f"{self.return_type} {self.name}({params})"
+
+
+# --------------------------------------------------------------------------- expressions
+
+
+@dataclass(frozen=True)
+class Expr:
+    type: T.Type
+
+
+@dataclass(frozen=True)
+class Const(Expr):
+    value: object  # bool/int/float, tuples for vectors (components) and matrices (rows)
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class VarRef(Expr):
+    var: Variable
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Swizzle(Expr):
+    """Vector or scalar swizzle: component indexes 0..3."""
+
+    base: Expr
+    components: tuple[int, ...]
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class MatrixSwizzle(Expr):
+    base: Expr
+    elements: tuple[tuple[int, int], ...]  # (row, column), zero-based
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Index(Expr):
+    base: Expr
+    index: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class FieldRef(Expr):
+    base: Expr
+    field: str
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Unary(Expr):
+    op: str  # - + ! ~
+    operand: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Binary(Expr):
+    """Operands already converted to the operation's type (comparisons yield bool)."""
+
+    op: str
+    left: Expr
+    right: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Assign(Expr):
+    """`target op value`; for compound ops value is the right operand, converted like Binary."""
+
+    op: str
+    target: Expr
+    value: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class IncDec(Expr):
+    op: str  # ++ --
+    prefix: bool
+    target: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Conditional(Expr):
+    """`c ? a : b`; component-wise when c is a vector (both sides are evaluated)."""
+
+    cond: Expr
+    then: Expr
+    otherwise: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Comma(Expr):
+    exprs: tuple[Expr, ...]
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Convert(Expr):
+    """A conversion, implicit or written: splat, truncation, component type, flattening."""
+
+    operand: Expr
+    explicit: bool = False
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Construct(Expr):
+    """`float4(v.xy, 0, 1)`, and aggregates from initialiser lists (components in order)."""
+
+    args: tuple[Expr, ...]
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Call(Expr):
+    func: FunctionDecl
+    args: tuple[Expr, ...]
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class IntrinsicCall(Expr):
+    name: str
+    args: tuple[Expr, ...]
+    resolved: Resolved = field(compare=False, repr=False)
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class MethodCall(Expr):
+    obj: Expr
+    name: str
+    args: tuple[Expr, ...]
+    resolved: Resolved = field(compare=False, repr=False)
+    span: Span | None = _span()
+
+
+# --------------------------------------------------------------------------- statements
+
+
+@dataclass(frozen=True)
+class Stmt:
+    pass
+
+
+@dataclass(frozen=True)
+class Block(Stmt):
+    stmts: tuple[Stmt, ...]
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Local(Stmt):
+    var: Variable
+    init: Expr | None
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class ExprStmt(Stmt):
+    expr: Expr
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class If(Stmt):
+    cond: Expr
+    then: Stmt
+    otherwise: Stmt | None
+    attributes: tuple[str, ...] = ()
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class For(Stmt):
+    init: tuple[Stmt, ...]
+    cond: Expr | None
+    step: Expr | None
+    body: Stmt
+    attributes: tuple[str, ...] = ()
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class While(Stmt):
+    cond: Expr
+    body: Stmt
+    attributes: tuple[str, ...] = ()
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class DoWhile(Stmt):
+    body: Stmt
+    cond: Expr
+    attributes: tuple[str, ...] = ()
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Case:
+    value: int | None  # None: default
+    body: tuple[Stmt, ...]
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Switch(Stmt):
+    expr: Expr
+    cases: tuple[Case, ...]
+    attributes: tuple[str, ...] = ()
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Break(Stmt):
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Continue(Stmt):
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Discard(Stmt):
+    span: Span | None = _span()
+
+
+@dataclass(frozen=True)
+class Return(Stmt):
+    value: Expr | None
+    span: Span | None = _span()
+
+
+# --------------------------------------------------------------------------- the module
+
+
+@dataclass(frozen=True)
+class Function:
+    decl: FunctionDecl
+    body: Block
+
+
+@dataclass(frozen=True)
+class Global:
+    var: Variable
+    init: Expr | None           # the checked initialiser (static globals may use parameters)
+    value: object = None        # the folded value when the initialiser is constant
+
+
+@dataclass(frozen=True)
+class Module:
+    """A checked effect: its globals and functions in declaration order."""
+
+    globals: tuple[Global, ...]
+    functions: tuple[Function, ...]
+    structs: tuple[T.Struct, ...]
+
+    def function(self, decl: FunctionDecl) -> Function | None:
+        return next((f for f in self.functions if f.decl.uid == decl.uid), None)
+
+
+LValue = Union[VarRef, Swizzle, MatrixSwizzle, Index, FieldRef]
+
+
+def walk(node):
+    """Every IR expression and statement under node (itself included), without recursion."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        yield n
+        for name in getattr(n, "__dataclass_fields__", ()):
+            if name in ("type", "span", "var", "func", "resolved", "decl"):
+                continue
+            v = getattr(n, name)
+            if isinstance(v, (Expr, Stmt, Case, Block)):
+                stack.append(v)
+            elif isinstance(v, tuple):
+                stack.extend(x for x in v if isinstance(x, (Expr, Stmt, Case)))

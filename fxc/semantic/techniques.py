@@ -1,0 +1,465 @@
+"""From checked declarations to the effect model: parameters, states, techniques and passes.
+
+State names and values are validated against the state tables (`states.py`), Script annotations
+are parsed (`script.py`), and every pass's shaders are resolved to (profile, entry, bound
+arguments) and handed to `entry.py`, which checks the entry points as a stage of that profile.
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..diagnostics import Note
+from ..effect import Annotation, Effect, Parameter, Pass, Ref, ScriptCommand, ShaderBinding, \
+    StateAssignment, Technique
+from ..syntax import ast as A
+from . import ir, states
+from . import types as T
+from .check import Checker, FunctionGroup
+from .entry import EntryChecker
+from .fold import NotConstant, fold
+from .script import parse_script
+
+_PROFILE = re.compile(r"(vs|ps|gs|hs|ds|cs)_([1-5])_(0|1|a|b|sw|x)(?:_level_9_[1-3])?\Z", re.I)
+STAGE_OF_STATE = {"vertexshader": "vs", "pixelshader": "ps", "geometryshader": "gs",
+                  "hullshader": "hs", "domainshader": "ds", "computeshader": "cs"}
+SET_SHADER_CALLS = {"setvertexshader": "vs", "setpixelshader": "ps", "setgeometryshader": "gs",
+                    "sethullshader": "hs", "setdomainshader": "ds", "setcomputeshader": "cs"}
+SET_STATE_CALLS = {"setblendstate": "BlendState", "setdepthstencilstate": "DepthStencilState",
+                   "setrasterizerstate": "RasterizerState"}
+PASS_CALLS = ["SetVertexShader", "SetPixelShader", "SetGeometryShader", "SetHullShader", "SetDomainShader",
+              "SetComputeShader", "SetBlendState", "SetDepthStencilState", "SetRasterizerState"]
+STAGE_NAMES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain", "cs": "compute"}
+
+
+def profile_model(profile: str) -> float | None:
+    """vs_3_0 -> 3.0, ps_2_b -> 2.0, ps_4_1 -> 4.1; None when it is not a shader profile."""
+    m = _PROFILE.match(profile)
+    if not m:
+        return None
+    minor = m.group(3).lower()
+    return int(m.group(2)) + (int(minor) / 10 if minor.isdigit() else 0.0)
+
+
+class EffectBuilder:
+    def __init__(self, checker: Checker, module: ir.Module, path: str):
+        self.c = checker
+        self.module = module
+        self.path = path
+        self.entries = EntryChecker(checker, module)
+
+    def error(self, code, message, span, *notes):
+        self.c.error(code, message, span, *notes)
+
+    def build(self) -> Effect:
+        params = tuple(self.parameter(g) for g in self.module.globals if g.var.storage == "global")
+        techniques = []
+        for k, t in enumerate(self.c.techniques):
+            tech = self.technique(t, k)
+            if tech is not None:
+                techniques.append(tech)
+        names = {}
+        for t in techniques:
+            if t.name in names:
+                self.error("redefinition", f"technique '{t.name}' is defined twice", t.span,
+                           Note("the first definition is here", names[t.name]))
+            names[t.name] = t.span
+        script = None
+        for p in params:
+            if p.semantic and p.semantic.upper() == "STANDARDSGLOBAL":
+                a = p.annotation("Script")
+                if a is not None and isinstance(a.value, str):
+                    script = parse_script(a.value, a.span, self.c.diags, where="global")
+        return Effect(self.path, params, tuple(techniques), script)
+
+    # ------------------------------------------------------------------ parameters
+
+    def annotations(self, annos) -> tuple[Annotation, ...]:
+        out = []
+        for a in annos or ():
+            t = self.c.resolve_type(a.type, self.c.globals)
+            if t is None:
+                continue
+            t = self.c.array_type(t, a.dims, a.value, a.span)
+            if t is None:
+                continue
+            x = self.c.initializer(a.value, t)
+            if x is None:
+                continue
+            try:
+                value = fold(x, self.c.consts)
+            except NotConstant:
+                self.error("not-constant", f"annotation '{a.name}' must have a constant value", a.value.span)
+                continue
+            out.append(Annotation(a.name, str(t), value, a.value.span))
+        return tuple(out)
+
+    def parameter(self, g: ir.Global) -> Parameter:
+        var = g.var
+        dec = self.c.global_decls[var.uid]
+        state_list: tuple[StateAssignment, ...] = ()
+        if isinstance(dec.init, A.SamplerStateBlock):
+            if isinstance(var.type, T.Sampler) or isinstance(var.type, T.Array) and isinstance(var.type.element, T.Sampler):
+                group = "SamplerState" if isinstance(var.type, T.Sampler) and var.type.is_dx10 else "sampler"
+                state_list = self.state_block(dec.init.states, group)
+            else:
+                self.error("bad-init", f"'{var.name}' is a '{var.type}': only samplers take a sampler_state block",
+                           dec.init.span)
+        elif dec.states is not None:
+            group = _state_group(var.type)
+            if group is None:
+                self.error("bad-init", f"'{var.type}' does not take a state block", dec.span)
+            else:
+                state_list = self.state_block(dec.states, group)
+        elif isinstance(dec.init, A.Compile) and not _is_shader(var.type):
+            self.error("bad-init", f"'{var.name}' is a '{var.type}'; only shader variables take 'compile ...'",
+                       dec.init.span)
+        value = None if _is_shader(var.type) else g.value
+        return Parameter(var.name, var.type, var.semantic, self.annotations(dec.annotations), value,
+                         var.modifiers, state_list, dec.span)
+
+    # ------------------------------------------------------------------ states
+
+    def state_block(self, assigns, group: str) -> tuple[StateAssignment, ...]:
+        return tuple(x for x in (self.state(a, group) for a in assigns) if x is not None)
+
+    def state(self, a: A.StateAssign, group: str) -> StateAssignment | None:
+        sd = states.find_state(group, a.name)
+        if sd is None:
+            hint = states.suggest_state(group, a.name)
+            where = {"pass": "a pass", "sampler": "a sampler_state block"}.get(group, f"a {group}")
+            self.error("unknown-state", f"unknown state '{a.name}' in {where}"
+                       + (f"; did you mean '{hint}'?" if hint else ""), a.span)
+            return None
+        index = None
+        if a.index is not None:
+            index = self.c.const_int(a.index, f"the index of state '{sd.name}'")
+            if index is None:
+                return None
+        problem = states.check_index(sd, index)
+        if problem:
+            self.error("bad-state-index", problem, a.index.span if a.index is not None else a.span)
+            return None
+        value = self.state_value(sd, a.value)
+        if value is _FAILED:
+            return None
+        problem = states.check_value(sd, value)
+        if problem:
+            self.error("bad-state-value", problem, a.value.span)
+            return None
+        return StateAssignment(sd.name, index, value, states.value_text(sd, value), a.span)
+
+    def state_value(self, sd, e: A.Expr):
+        """A state's value: enumeration names resolved by the state, references to parameters."""
+        if isinstance(e, A.TextureRef):
+            return self.reference(e.name, e.span)
+        if isinstance(e, A.KeywordValue):
+            return self.enum_ident(sd, e.word, e.span)
+        if isinstance(e, A.AsmBlock):
+            self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", e.span)
+            return _FAILED
+        if isinstance(e, A.Name):
+            sym = self.c.globals.lookup(e.id)
+            if isinstance(sym, ir.Variable):
+                if sym.uid in self.c.consts and sd.kind not in ("texture", "sampler", "shader"):
+                    return self.c.consts[sym.uid]
+                return Ref(sym.name)
+            return self.enum_ident(sd, e.id, e.span)
+        if isinstance(e, A.Index) and isinstance(e.obj, A.Name):
+            sym = self.c.globals.lookup(e.obj.id)
+            if isinstance(sym, ir.Variable) and not T.is_numeric(sym.type):
+                k = self.c.const_int(e.index, "an index")
+                return _FAILED if k is None else Ref(sym.name, k)
+        if isinstance(e, A.Binary) and e.op == "|" and sd.kind in ("flags", "enum"):
+            left, right = self.state_value(sd, e.left), self.state_value(sd, e.right)
+            if _FAILED in (left, right):
+                return _FAILED
+            if isinstance(left, int) and isinstance(right, int):
+                return left | right
+        if isinstance(e, A.Compile):
+            self.error("bad-state-value", f"'compile' belongs to a shader state, not '{sd.name}'", e.span)
+            return _FAILED
+        saved = self.c.scope
+        self.c.scope = self.c.globals
+        x = self.c.initializer(e, _state_value_type(sd)) if isinstance(e, A.InitList) else self.c.expr(e)
+        self.c.scope = saved
+        if x is None:
+            return _FAILED
+        try:
+            return fold(x, self.c.consts)
+        except NotConstant:
+            self.error("not-constant", f"the value of state '{sd.name}' must be a constant or a parameter", e.span)
+            return _FAILED
+
+    def enum_ident(self, sd, ident: str, span):
+        v = states.resolve_ident(sd, ident)
+        if v is None:
+            hint = states.suggest_value(sd, ident)
+            self.error("bad-state-value", f"'{ident}' is not a value of state '{sd.name}'"
+                       + (f"; did you mean '{hint}'?" if hint else ""), span)
+            return _FAILED
+        return v
+
+    def reference(self, name: str, span):
+        sym = self.c.globals.lookup(name)
+        if not isinstance(sym, ir.Variable):
+            self.error("undeclared", f"undeclared identifier '{name}'{self.c.did_you_mean(name)}", span)
+            return _FAILED
+        return Ref(name)
+
+    # ------------------------------------------------------------------ techniques and passes
+
+    def technique(self, t: A.Technique, k: int) -> Technique | None:
+        name = t.name or f"technique{k}"
+        annos = self.annotations(t.annotations)
+        script = self.script_of(annos, "technique")
+        passes = []
+        for j, p in enumerate(t.passes):
+            ps = self.pass_(p, j, t, name)
+            if ps is not None:
+                passes.append(ps)
+        return Technique(name, annos, tuple(passes), script, t.span)
+
+    def script_of(self, annos, where: str):
+        for a in annos:
+            if a.name.lower() == "script":
+                if not isinstance(a.value, str):
+                    self.error("bad-script", "the Script annotation must be a string", a.span)
+                    return None
+                return parse_script(a.value, a.span, self.c.diags, where=where)
+        return None
+
+    def pass_(self, p: A.Pass, j: int, t: A.Technique, tech_name: str) -> Pass | None:
+        name = p.name or f"pass{j}"
+        annos = self.annotations(p.annotations)
+        script = self.script_of(annos, "pass")
+        shaders: dict[str, tuple] = {}   # stage -> (ShaderBinding, FunctionDecl)
+        nulls: set[str] = set()          # stages set to NULL
+        assigned: list[StateAssignment] = []
+        for s in p.states:
+            if isinstance(s, A.StateCall):
+                self.state_call(s, shaders, nulls, assigned)
+                continue
+            stage = STAGE_OF_STATE.get(s.name.lower())
+            if stage is not None:
+                self.set_shader(stage, s.value, shaders, nulls)
+                continue
+            x = self.state(s, "pass")
+            if x is not None:
+                assigned.append(x)
+        where = f"pass '{name}' of technique '{tech_name}'"
+        if {"vs-failed", "ps-failed"} & nulls:
+            pass
+        elif "vs" not in shaders and "cs" not in shaders:
+            self.error("unsupported", f"{where} has no vertex shader: fixed-function vertex processing is not "
+                       "supported; set VertexShader = compile vs_3_0 ...", p.span)
+        elif "ps" not in shaders and (t.keyword == "technique" or "ps" not in nulls):
+            self.error("unsupported", f"{where} has no pixel shader: fixed-function pixel processing is not "
+                       "supported; set PixelShader = compile ps_3_0 ...", p.span)
+        self.entries.check_pass(list(shaders.values()), where)
+        bindings = tuple(b for b, _ in shaders.values())
+        return Pass(name, annos, bindings, tuple(assigned), script, p.span)
+
+    def set_shader(self, stage: str, e: A.Expr, shaders, nulls) -> None:
+        b = self.shader_value(stage, e)
+        if b is _FAILED:
+            nulls.add(stage + "-failed")  # reported already: not a fixed-function pass
+            return
+        if b is None:
+            shaders.pop(stage, None)
+            nulls.add(stage)
+        else:
+            shaders[stage] = b
+            nulls.discard(stage)
+
+    def state_call(self, s: A.StateCall, shaders, nulls, assigned) -> None:
+        call = s.call
+        fname = call.callee.id if isinstance(call.callee, A.Name) else ""
+        low = fname.lower()
+        if low in SET_SHADER_CALLS:
+            stage = SET_SHADER_CALLS[low]
+            if len(call.args) != 1:
+                self.error("bad-state-call", f"'{fname}' takes one shader", call.span)
+                return
+            self.set_shader(stage, call.args[0], shaders, nulls)
+            return
+        if low in SET_STATE_CALLS:
+            kind = SET_STATE_CALLS[low]
+            if not call.args:
+                self.error("bad-state-call", f"'{fname}' needs a {kind} object", call.span)
+                return
+            first = call.args[0]
+            if isinstance(first, A.Name) and first.id.upper() == "NULL":
+                ref = None
+            elif isinstance(first, A.Name):
+                sym = self.c.globals.lookup(first.id)
+                if not isinstance(sym, ir.Variable) or not (isinstance(sym.type, T.Object) and sym.type.kind == kind):
+                    self.error("bad-state-call", f"'{fname}' needs a {kind} object, and '{first.id}' is not one",
+                               first.span)
+                    return
+                ref = Ref(first.id)
+            else:
+                self.error("bad-state-call", f"'{fname}' needs a {kind} object by name", first.span)
+                return
+            extra = []
+            for a in call.args[1:]:
+                x = self.c.expr(a)
+                if x is None:
+                    return
+                try:
+                    extra.append(fold(x, self.c.consts))
+                except NotConstant:
+                    self.error("not-constant", f"the arguments of '{fname}' must be constants", a.span)
+                    return
+            value = (ref, *extra)
+            assigned.append(StateAssignment(kind, None, value, f"{first.id if ref else 'NULL'}", s.span))
+            return
+        self.error("unknown-state", f"unknown pass call '{fname}'" + _hint(fname, PASS_CALLS), call.callee.span)
+
+    def shader_value(self, stage: str, e: A.Expr):
+        """A shader state's value: a ShaderBinding, None for NULL, _FAILED after an error."""
+        if isinstance(e, A.Name) and e.id.upper() == "NULL":
+            return None
+        if isinstance(e, A.IntLit) and e.value == 0:
+            return None
+        if isinstance(e, A.AsmBlock):
+            self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", e.span)
+            return _FAILED
+        if isinstance(e, A.Compile):
+            return self.compile(stage, e.profile, e.entry, e.args, e.span)
+        if isinstance(e, A.Call) and isinstance(e.callee, A.Name) and e.callee.id.lower() == "compileshader":
+            if len(e.args) == 2 and isinstance(e.args[0], A.Name) and isinstance(e.args[1], A.Call) \
+                    and isinstance(e.args[1].callee, A.Name):
+                inner = e.args[1]
+                return self.compile(stage, e.args[0].id, inner.callee.id, inner.args, e.span)
+            self.error("bad-shader", "CompileShader takes a profile and a call: CompileShader(vs_4_0, VS())", e.span)
+            return _FAILED
+        if isinstance(e, A.Call) and isinstance(e.callee, A.Name) and e.callee.id.lower().startswith("constructgswithso"):
+            self.error("unsupported", "stream output (ConstructGSWithSO) is not supported", e.span)
+            return _FAILED
+        var_expr, index = e, None
+        if isinstance(e, A.Index):
+            var_expr = e.obj
+        if isinstance(var_expr, A.Name):
+            sym = self.c.globals.lookup(var_expr.id)
+            if isinstance(sym, ir.Variable):
+                return self.shader_variable(stage, sym, e, index)
+        self.error("bad-shader", f"a {STAGE_NAMES[stage]} shader state takes 'compile {stage}_3_0 Function(...)', "
+                   "a shader variable or NULL", e.span)
+        return _FAILED
+
+    def shader_variable(self, stage: str, var: ir.Variable, e: A.Expr, index):
+        """`VertexShader = vs;` or `(vsArray[i])`: resolved through the variable's initialiser."""
+        dec = self.c.global_decls.get(var.uid)
+        if not _is_shader(var.type) or dec is None:
+            self.error("bad-shader", f"'{var.name}' is a '{var.type}', not a shader", e.span)
+            return _FAILED
+        init = dec.init
+        if isinstance(e, A.Index):
+            k = self.c.const_int(e.index, "a shader array index")
+            if k is None:
+                return _FAILED
+            if not isinstance(init, A.InitList) or not 0 <= k < len(init.items):
+                self.error("bad-shader", f"'{var.name}' has no shader at index {k}", e.span)
+                return _FAILED
+            init = init.items[k]
+        if isinstance(init, A.Compile):
+            return self.compile(stage, init.profile, init.entry, init.args, e.span)
+        if isinstance(init, A.AsmBlock):
+            self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", init.span)
+            return _FAILED
+        self.error("bad-shader", f"shader variable '{var.name}' is not initialised with 'compile ...'", e.span)
+        return _FAILED
+
+    def compile(self, stage: str, profile: str, entry: str, args, span):
+        """(ShaderBinding, the entry's FunctionDecl), or _FAILED after an error."""
+        sm = profile_model(profile)
+        if sm is None or profile.lower()[:2] != stage:
+            want = f"{stage}_2_0, {stage}_3_0, {stage}_4_0 or {stage}_5_0" if stage in ("vs", "ps") else f"{stage}_4_0 or {stage}_5_0"
+            self.error("bad-profile", f"'{profile}' is not a {STAGE_NAMES[stage]} shader profile; use {want}", span)
+            return _FAILED
+        if sm < 2.0:
+            self.error("unsupported", f"shader model 1 profile '{profile}' is not supported; use {stage}_2_0 or later", span)
+            return _FAILED
+        group = self.c.globals.lookup(entry)
+        if not isinstance(group, FunctionGroup):
+            self.error("undeclared", f"undeclared entry point '{entry}'{self.c.did_you_mean(entry, functions=True)}", span)
+            return _FAILED
+        bound_args = []
+        for a in args:
+            x = self.c.expr(a)
+            if x is None:
+                return _FAILED
+            bound_args.append((a, x))
+        candidates = [d for d in group.decls
+                      if sum(1 for p in d.params if "uniform" in p.modifiers) == len(bound_args)]
+        if not candidates:
+            d = group.decls[0]
+            uniforms = [p.name for p in d.params if "uniform" in p.modifiers]
+            self.error("compile-args", f"'{entry}' has {len(uniforms)} uniform parameter{'s' if len(uniforms) != 1 else ''}"
+                       f" ({', '.join(uniforms) or 'none'}) but 'compile' gives {len(bound_args)} argument"
+                       f"{'s' if len(bound_args) != 1 else ''}", span, Note(f"'{entry}' is declared here", d.span))
+            return _FAILED
+        if len(candidates) > 1:
+            self.error("ambiguous-call", f"entry point '{entry}' is overloaded; 'compile' cannot choose", span,
+                       *[Note(f"candidate: {d.signature()}", d.span) for d in candidates])
+            return _FAILED
+        decl = candidates[0]
+        if decl.uid not in group.bodies:
+            self.error("no-body", f"entry point '{entry}' is declared but has no body", span,
+                       Note("declared here", decl.span))
+            return _FAILED
+        values = []
+        uniforms = [p for p in decl.params if "uniform" in p.modifiers]
+        for (a, x), p in zip(bound_args, uniforms):
+            if isinstance(x, ir.VarRef) and x.var.storage == "global":
+                if T.conversion_rank(x.type, p.type) is None:
+                    self.error("bad-conversion", f"cannot bind '{x.var.name}' ('{x.type}') to uniform parameter "
+                               f"'{p.name}' ('{p.type}')", a.span)
+                    return _FAILED
+                values.append(Ref(x.var.name))
+                continue
+            c = self.c.convert(x, p.type, a.span)
+            if c is None:
+                return _FAILED
+            try:
+                values.append(fold(c, self.c.consts))
+            except NotConstant:
+                self.error("not-constant", f"the argument for uniform parameter '{p.name}' must be a constant "
+                           "or an effect parameter", a.span)
+                return _FAILED
+        return ShaderBinding(stage, profile, entry, tuple(values), span), decl
+
+
+class _Failed:
+    def __repr__(self):
+        return "<failed>"
+
+
+_FAILED = _Failed()
+
+
+def _is_shader(t: T.Type) -> bool:
+    if isinstance(t, T.Array):
+        t = t.element
+    return isinstance(t, T.Object) and t.kind in T.SHADER_KINDS
+
+
+def _state_group(t: T.Type) -> str | None:
+    if isinstance(t, T.Array):
+        t = t.element
+    if isinstance(t, T.Sampler):
+        return "SamplerState" if t.is_dx10 else "sampler"
+    if isinstance(t, T.Object) and t.kind in ("BlendState", "DepthStencilState", "RasterizerState"):
+        return t.kind
+    return None
+
+
+def _state_value_type(sd) -> T.Type:
+    return T.Vector(T.Kind.FLOAT, 4) if sd.kind in ("float4", "color") else T.FLOAT
+
+
+def _hint(name: str, names) -> str:
+    import difflib
+    close = difflib.get_close_matches(name, names, n=1)
+    return f"; did you mean '{close[0]}'?" if close else ""
