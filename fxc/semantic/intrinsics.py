@@ -57,6 +57,7 @@ class Intrinsic:
     min_sm: float = 2.0
     method_of: str | None = None                # for object methods: "texture", "stream"
     doc: str = ""
+    objects: frozenset | None = None            # texture dimensions a method exists on; None: all
 
     def generic(self, name: str) -> str | None:
         return dict(self.generics).get(name)
@@ -78,10 +79,11 @@ def _parse_signature(text: str) -> Signature:
     return Signature(ret, tuple(out), text)
 
 
-def _row(name: str, *sigs: str, stages=ANY_STAGE, min_sm: float = 2.0, method_of=None, doc="",
+def _row(name: str, *sigs: str, stages=ANY_STAGE, min_sm: float = 2.0, method_of=None, doc="", objects=None,
          **generics: str) -> Intrinsic:
     return Intrinsic(name, tuple(_parse_signature(s.replace("NAME", name)) for s in sigs),
-                     tuple(generics.items()), stages, min_sm, method_of, doc)
+                     tuple(generics.items()), stages, min_sm, method_of, doc,
+                     None if objects is None else frozenset(objects))
 
 
 def _unary_float(names: str, doc: str) -> list[Intrinsic]:
@@ -90,11 +92,14 @@ def _unary_float(names: str, doc: str) -> list[Intrinsic]:
 
 # --------------------------------------------------------------------------- the table
 
+# SampleCmp and SampleCmpLevelZero: every texture but Texture3D (and the multisampled ones)
+_NO_3D = (1, "1darray", 2, "2darray", "cube", "cubearray")
+
 ROWS: list[Intrinsic] = [
     _row("abs", "T NAME(T x)", T="n:A", doc="absolute value, per component"),
     *_unary_float("acos asin atan cos cosh sin sinh tan tanh", "trigonometry, per component, radians"),
     *_unary_float("exp exp2 log log10 log2 sqrt rsqrt", "exponentials and roots, per component"),
-    *_unary_float("ceil floor frac round trunc", "rounding; frac(x) = x - floor(x), round halves away from zero"),
+    *_unary_float("ceil floor frac round trunc", "rounding; frac(x) = x - floor(x), round halves to even"),
     *_unary_float("degrees radians saturate", "unit conversion; saturate clamps to [0, 1]"),
     _row("rcp", "T NAME(T x)", T="f:A", min_sm=5.0, doc="1 / x"),
     _row("all", "bool NAME(T x)", T="a:A", doc="true when every component is non-zero"),
@@ -120,7 +125,7 @@ ROWS: list[Intrinsic] = [
     _row("lerp", "T NAME(T a, T b, T s)", T="f:A", doc="a + s * (b - a)"),
     _row("lit", "float4 NAME(float n_dot_l, float n_dot_h, float m)",
          doc="(1, max(n.l, 0), n.l < 0 || n.h < 0 ? 0 : pow(n.h, m), 1)"),
-    _row("mad", "T NAME(T a, T b, T c)", T="n:A", doc="a * b + c"),
+    _row("mad", "T NAME(T a, T b, T c)", T="n:A", min_sm=5.0, doc="a * b + c"),
     _row("max", "T NAME(T a, T b)", T="n:A", doc="per-component maximum"),
     _row("min", "T NAME(T a, T b)", T="n:A", doc="per-component minimum"),
     _row("modf", "T NAME(T x, out T ip)", T="f:A", doc="fractional part with the sign of x; integer part out"),
@@ -136,35 +141,35 @@ ROWS: list[Intrinsic] = [
     _row("smoothstep", "T NAME(T lo, T hi, T x)", T="f:A", doc="Hermite interpolation between lo and hi"),
     _row("step", "T NAME(T y, T x)", T="f:A", doc="x >= y ? 1 : 0"),
     _row("transpose", "transpose<T> NAME(T m)", T="a:M", doc="rows become columns"),
-    _row("asfloat", "float<T> NAME(T x)", T="n:A", doc="reinterpret the bits as float"),
+    _row("asfloat", "float<T> NAME(T x)", T="n:A", min_sm=4.0, doc="reinterpret the bits as float"),
     _row("asint", "int<T> NAME(T x)", T="n:A", min_sm=4.0, doc="reinterpret the bits as int"),
     _row("asuint", "uint<T> NAME(T x)", T="n:A", min_sm=4.0, doc="reinterpret the bits as uint"),
-    _row("countbits", "uint<T> NAME(T x)", T="i:A", min_sm=5.0, doc="number of set bits"),
-    _row("firstbithigh", "T NAME(T x)", T="i:A", min_sm=5.0, doc="index of the highest set bit"),
-    _row("firstbitlow", "T NAME(T x)", T="i:A", min_sm=5.0, doc="index of the lowest set bit"),
-    _row("reversebits", "T NAME(T x)", T="u:A", min_sm=5.0, doc="bit order reversed"),
-    _row("f16tof32", "float<T> NAME(T x)", T="u:A", min_sm=5.0, doc="half-precision bits to float"),
-    _row("f32tof16", "uint<T> NAME(T x)", T="f:A", min_sm=5.0, doc="float to half-precision bits"),
+    _row("countbits", "uint<T> NAME(T x)", T="i:SV", min_sm=5.0, doc="number of set bits"),
+    _row("firstbithigh", "T NAME(T x)", T="i:SV", min_sm=5.0, doc="index of the highest set bit"),
+    _row("firstbitlow", "T NAME(T x)", T="i:SV", min_sm=5.0, doc="index of the lowest set bit"),
+    _row("reversebits", "T NAME(T x)", T="u:SV", min_sm=5.0, doc="bit order reversed"),
+    _row("f16tof32", "float<T> NAME(T x)", T="u:SV", min_sm=4.0, doc="half-precision bits to float"),
+    _row("f32tof16", "uint<T> NAME(T x)", T="f:SV", min_sm=4.0, doc="float to half-precision bits"),
     _row("D3DCOLORtoUBYTE4", "int4 NAME(float4 c)", doc="a D3DCOLOR to bytes: (int4)(c.zyxw * 255.001953)"),
     # ---- DX9 texture sampling: implicit derivatives only in pixel shaders
     _row("tex1D", "float4 NAME(sampler1D s, float t)", "float4 NAME(sampler1D s, float t, float dx, float dy)", stages=PS),
     _row("tex1Dbias", "float4 NAME(sampler1D s, float4 t)", stages=PS),
-    _row("tex1Dgrad", "float4 NAME(sampler1D s, float t, float dx, float dy)"),
+    _row("tex1Dgrad", "float4 NAME(sampler1D s, float t, float dx, float dy)", stages=PS),
     _row("tex1Dlod", "float4 NAME(sampler1D s, float4 t)", min_sm=3.0),
     _row("tex1Dproj", "float4 NAME(sampler1D s, float4 t)", stages=PS),
     _row("tex2D", "float4 NAME(sampler2D s, float2 t)", "float4 NAME(sampler2D s, float2 t, float2 dx, float2 dy)", stages=PS),
     _row("tex2Dbias", "float4 NAME(sampler2D s, float4 t)", stages=PS),
-    _row("tex2Dgrad", "float4 NAME(sampler2D s, float2 t, float2 dx, float2 dy)"),
+    _row("tex2Dgrad", "float4 NAME(sampler2D s, float2 t, float2 dx, float2 dy)", stages=PS),
     _row("tex2Dlod", "float4 NAME(sampler2D s, float4 t)", min_sm=3.0),
     _row("tex2Dproj", "float4 NAME(sampler2D s, float4 t)", stages=PS),
     _row("tex3D", "float4 NAME(sampler3D s, float3 t)", "float4 NAME(sampler3D s, float3 t, float3 dx, float3 dy)", stages=PS),
     _row("tex3Dbias", "float4 NAME(sampler3D s, float4 t)", stages=PS),
-    _row("tex3Dgrad", "float4 NAME(sampler3D s, float3 t, float3 dx, float3 dy)"),
+    _row("tex3Dgrad", "float4 NAME(sampler3D s, float3 t, float3 dx, float3 dy)", stages=PS),
     _row("tex3Dlod", "float4 NAME(sampler3D s, float4 t)", min_sm=3.0),
     _row("tex3Dproj", "float4 NAME(sampler3D s, float4 t)", stages=PS),
     _row("texCUBE", "float4 NAME(samplerCUBE s, float3 t)", "float4 NAME(samplerCUBE s, float3 t, float3 dx, float3 dy)", stages=PS),
     _row("texCUBEbias", "float4 NAME(samplerCUBE s, float4 t)", stages=PS),
-    _row("texCUBEgrad", "float4 NAME(samplerCUBE s, float3 t, float3 dx, float3 dy)"),
+    _row("texCUBEgrad", "float4 NAME(samplerCUBE s, float3 t, float3 dx, float3 dy)", stages=PS),
     _row("texCUBElod", "float4 NAME(samplerCUBE s, float4 t)", min_sm=3.0),
     _row("texCUBEproj", "float4 NAME(samplerCUBE s, float4 t)", stages=PS),
     # ---- DX10 texture object methods; C is the texture's coordinate type, L its texel load
@@ -178,12 +183,15 @@ ROWS: list[Intrinsic] = [
     _row("SampleGrad", "E NAME(SamplerState s, C t, G dx, G dy)", "E NAME(SamplerState s, C t, G dx, G dy, O offset)",
          min_sm=4.0, method_of="texture"),
     _row("SampleCmp", "float NAME(SamplerComparisonState s, C t, float cmp)",
-         "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", stages=PS, min_sm=4.0, method_of="texture"),
+         "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", stages=PS, min_sm=4.0, method_of="texture",
+         objects=_NO_3D),
     _row("SampleCmpLevelZero", "float NAME(SamplerComparisonState s, C t, float cmp)",
-         "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", min_sm=4.0, method_of="texture"),
+         "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", min_sm=4.0, method_of="texture",
+         objects=_NO_3D),
     _row("Load", "E NAME(L location)", "E NAME(L location, O offset)", min_sm=4.0, method_of="texture"),
-    _row("Gather", "float4 NAME(SamplerState s, C t)", "float4 NAME(SamplerState s, C t, O offset)",
-         min_sm=4.1, method_of="texture"),
+    _row("Gather", "E4 NAME(SamplerState s, C t)", "E4 NAME(SamplerState s, C t, O offset)",
+         min_sm=4.1, method_of="texture", objects=(2, "2darray", "cube", "cubearray"),
+         doc="the four texels bilinear filtering would use (red components), of the texture's component type"),
     _row("GetDimensions", "void NAME(out W width)", min_sm=4.0, method_of="texture",
          doc="the texture's size; argument lists depend on the texture kind (see `dimension_signatures`)"),
     # ---- geometry-shader streams
@@ -216,7 +224,8 @@ def method_types(tex: T.Texture) -> dict[str, Type | None]:
     coords = _TEXTURE_COORDS.get(tex.dim, (2, 3, 2, 2))
     element = tex.element or T.Vector(Kind.FLOAT, 4)
     return {"C": _vec(Kind.FLOAT, coords[0]), "L": _vec(Kind.INT, coords[1]),
-            "O": _vec(Kind.INT, coords[2]), "G": _vec(Kind.FLOAT, coords[3]), "E": element}
+            "O": _vec(Kind.INT, coords[2]), "G": _vec(Kind.FLOAT, coords[3]), "E": element,
+            "E4": T.Vector(T.kind_of(element) or Kind.FLOAT, 4)}
 
 
 def dimension_signatures(tex: T.Texture) -> list[Signature]:
@@ -226,11 +235,65 @@ def dimension_signatures(tex: T.Texture) -> list[Signature]:
             "cube": ["width", "height"], "cubearray": ["width", "height", "elements"],
             "2dms": ["width", "height", "samples"], "2dmsarray": ["width", "height", "elements", "samples"],
             "buffer": ["width"]}.get(tex.dim, ["width", "height"])
-    sigs = [Signature("void", tuple(Param(d, "W", "out") for d in dims), f"void GetDimensions({dims})")]
+    outs = tuple(Param(d, "W", "out") for d in dims)
+    sigs = [Signature("void", outs, _signature_text("GetDimensions", "void", outs))]
     if tex.dim not in ("buffer", "2dms", "2dmsarray"):
-        outs = tuple(Param(d, "W", "out") for d in dims) + (Param("levels", "W", "out"),)
-        sigs.append(Signature("void", (Param("mip", "uint"),) + outs, "void GetDimensions(mip, ...)"))
+        params = (Param("mip", "uint"),) + outs + (Param("levels", "W", "out"),)
+        sigs.append(Signature("void", params, _signature_text("GetDimensions", "void", params)))
     return sigs
+
+
+def _signature_text(name: str, ret: str, params) -> str:
+    return f"{ret} {name}({', '.join(_param_text(p, p.type) for p in params)})"
+
+
+def _param_text(p: Param, type_text: str) -> str:
+    return f"{'' if p.direction == 'in' else p.direction + ' '}{type_text} {p.name}"
+
+
+# --------------------------------------------------------------------------- signatures as users read them
+
+_CLASS_WORDS = {"f": "float", "n": "numeric", "i": "integer", "u": "unsigned integer", "b": "bool", "a": ""}
+_SHAPE_WORDS = {"S": "scalar", "V": "vector", "M": "matrix", "Q": "square matrix", "SV": "scalar or vector",
+                "A": "scalar, vector or matrix", "V3": "3-component vector", "V4": "4-component vector"}
+
+
+def _available(sig: Signature, extra: dict[str, Type | None]) -> bool:
+    """False when the signature needs an argument this object does not have (an offset on a cube)."""
+    return all(not (p.type in extra and extra[p.type] is None) for p in sig.params) and \
+        not (sig.ret in extra and extra[sig.ret] is None)
+
+
+def describe(row: Intrinsic, sig: Signature, extra: dict[str, Type | None] | None = None) -> str:
+    """A signature as a user reads it, for candidate lists: `float3 cross(float3 a, float3 b)`,
+    `T lerp(T a, T b, T s), where T is a float scalar, vector or matrix`, and for a method the
+    object's own types (`float4 Sample(SamplerState s, float2 t)` on a Texture2D)."""
+    extra = {"W": T.UINT, **(extra or {})}
+    # a generic of one fixed shape is spelt as its type (cross takes float3)
+    fixed = {g: T.Vector(_CLASS_DEFAULT[spec[0]], int(spec[-1])) for g, spec in row.generics
+             if spec.split(":")[1] in ("V3", "V4")}
+    used: list[str] = []
+
+    def spell(notation: str) -> str:
+        t = _derived(notation, fixed, extra)
+        if t is not None:
+            return str(t)
+        m = re.fullmatch(r"(\w+)<(\w+)>", notation)
+        base = m.group(2) if m else notation
+        if row.generic(base) and base not in used:
+            used.append(base)
+        return {"elem": "scalar", "transpose": "matrix"}.get(m.group(1), notation) if m else notation
+
+    params = ", ".join(_param_text(p, spell(p.type)) for p in sig.params)
+    text = f"{spell(sig.ret)} {row.name}({params})"
+    where = []
+    for g in used:
+        cls, shape = row.generic(g).split(":")
+        words = " ".join(w for w in (_CLASS_WORDS[cls], _SHAPE_WORDS[shape]) if w)
+        if not _CLASS_WORDS[cls]:
+            words += " of any component type"
+        where.append(f"{g} is {'an' if words[0] in 'aeiou' else 'a'} {words}")
+    return text + (", where " + " and ".join(where) if where else "")
 
 
 # --------------------------------------------------------------------------- resolution
@@ -306,7 +369,8 @@ def _unify(spec: str, args: list[Type]) -> Type | str:
         kind = T.wider_kind(kind, a.kind)
     if not _CLASS_OK[cls](kind):
         kind = Kind.INT if cls == "n" and kind is Kind.BOOL else _CLASS_DEFAULT[cls]
-    mats = [a for a in args if isinstance(a, T.Matrix) and not T.is_scalarish(a)]
+    # a 1x1 matrix splats like a scalar, except where a matrix is asked for (determinant)
+    mats = [a for a in args if isinstance(a, T.Matrix) and (shape in ("M", "Q") or not T.is_scalarish(a))]
     vecs = [a for a in args if isinstance(a, T.Vector) and not T.is_scalarish(a)]
     if mats:
         if vecs:
@@ -402,7 +466,7 @@ def _pick(row: Intrinsic, sigs, args, extra) -> Resolved | NoMatch:
         why = same_count[0] if len(same_count) == 1 else reasons[0] if len(reasons) == 1 else \
             f"no overload takes {len(args)} argument{'s' if len(args) != 1 else ''}"
         return NoMatch(f"no matching overload of '{row.name}' for ({arg_list}): {why}",
-                       tuple(s.text for s in sigs))
+                       tuple(describe(row, s, extra) for s in sigs if _available(s, extra)))
     best = [r for r in found if not any(_better(o, r) for o in found if o is not r)]
     return best[0]
 
@@ -423,8 +487,13 @@ def resolve_method(obj: Type, name: str, args: list[Type]) -> Resolved | NoMatch
     if row is None:
         return None
     if isinstance(obj, T.Texture) and row.method_of == "texture":
+        if row.objects is not None and obj.dim not in row.objects:
+            return None  # Texture3D.SampleCmp, Texture1D.Gather: no such method on this texture
+        extra = method_types(obj)
         sigs = dimension_signatures(obj) if name == "GetDimensions" else row.signatures
-        return _pick(row, sigs, args, method_types(obj))
+        if not any(_available(s, extra) for s in sigs):
+            return None  # TextureCube.Load, Texture2DMS.Sample: no such method on this texture
+        return _pick(row, sigs, args, extra)
     if isinstance(obj, T.Object) and obj.kind in T.STREAM_KINDS and row.method_of == "stream":
         return _pick(row, row.signatures, args, {"E": obj.element})
     return None
@@ -469,8 +538,9 @@ def _resolve_mul(row: Intrinsic, args: list[Type]) -> Resolved | NoMatch:
 # How an intrinsic is evaluated when every argument is a constant (initialisers, annotations,
 # array sizes).  Component-wise rows list a scalar function; the others a function of the call.
 
-def _round_half_away(x: float) -> float:
-    return math.floor(x + 0.5) if x >= 0 else -math.floor(-x + 0.5)
+def _round_half_even(x: float) -> float:
+    """HLSL's round: "halfway cases are rounded to the nearest even" (Microsoft's reference)."""
+    return float(round(x))
 
 
 def _smoothstep(lo: float, hi: float, x: float) -> float:
@@ -484,7 +554,7 @@ _SCALAR_FOLD: dict[str, object] = {
     "exp": math.exp, "exp2": lambda x: 2.0 ** x, "log": math.log, "log10": math.log10,
     "log2": math.log2, "sqrt": math.sqrt, "rsqrt": lambda x: 1 / math.sqrt(x),
     "ceil": lambda x: float(math.ceil(x)), "floor": lambda x: float(math.floor(x)),
-    "frac": lambda x: x - math.floor(x), "round": _round_half_away, "trunc": lambda x: float(math.trunc(x)),
+    "frac": lambda x: x - math.floor(x), "round": _round_half_even, "trunc": lambda x: float(math.trunc(x)),
     "degrees": math.degrees, "radians": math.radians, "saturate": lambda x: min(max(x, 0.0), 1.0),
     "rcp": lambda x: 1 / x, "atan2": math.atan2, "clamp": lambda x, lo, hi: min(max(x, lo), hi),
     "fmod": math.fmod, "ldexp": lambda x, e: x * 2.0 ** e, "lerp": lambda a, b, s: a + s * (b - a),
@@ -552,3 +622,34 @@ CONSTANT_FOLD.update({
     "transpose": lambda c, a: _cast_result(c, _transpose(c, a)),
     "all": _all_any(all), "any": _all_any(any),
 })
+
+
+# --------------------------------------------------------------------------- GLSL lowering
+# How each row is written in GLSL.  A template's {0}, {1}, ... are the (converted) arguments;
+# "@name" is a helper the emitter writes once per type (sign-correct fmod and friends, in
+# fxc/backend/helpers.py); names missing here are handled by the emitter's special cases
+# (mul, the tex* family, texture methods, stream methods).
+
+GLSL: dict[str, str] = {
+    "abs": "abs({0})", "acos": "acos({0})", "asin": "asin({0})", "atan": "atan({0})", "cos": "cos({0})",
+    "cosh": "cosh({0})", "sin": "sin({0})", "sinh": "sinh({0})", "tan": "tan({0})", "tanh": "tanh({0})",
+    "exp": "exp({0})", "exp2": "exp2({0})", "log": "log({0})", "log2": "log2({0})",
+    "log10": "(log2({0}) * 0.30102999566398120)", "sqrt": "sqrt({0})", "rsqrt": "inversesqrt({0})",
+    "ceil": "ceil({0})", "floor": "floor({0})", "frac": "fract({0})", "round": "roundEven({0})",
+    "trunc": "trunc({0})", "degrees": "degrees({0})", "radians": "radians({0})",
+    "saturate": "clamp({0}, 0.0, 1.0)", "rcp": "(1.0 / {0})", "all": "@all", "any": "@any",
+    "atan2": "atan({0}, {1})", "clamp": "clamp({0}, {1}, {2})", "clip": "@clip", "cross": "cross({0}, {1})",
+    "ddx": "dFdx({0})", "ddy": "dFdy({0})", "fwidth": "fwidth({0})",
+    "ddx_coarse": "@ddx_coarse", "ddx_fine": "@ddx_fine", "ddy_coarse": "@ddy_coarse", "ddy_fine": "@ddy_fine",
+    "determinant": "determinant({0})", "distance": "distance({0}, {1})", "dot": "@dot",
+    "faceforward": "(-({0}) * sign(dot({1}, {2})))", "fmod": "@fmod", "frexp": "@frexp",
+    "isfinite": "@isfinite", "isinf": "isinf({0})", "isnan": "isnan({0})", "ldexp": "({0} * exp2({1}))",
+    "length": "length({0})", "lerp": "mix({0}, {1}, {2})", "lit": "@lit", "mad": "({0} * {1} + {2})",
+    "max": "max({0}, {1})", "min": "min({0}, {1})", "modf": "@modf", "normalize": "normalize({0})",
+    "pow": "pow({0}, {1})", "reflect": "reflect({0}, {1})", "refract": "refract({0}, {1}, {2})",
+    "sign": "@sign", "sincos": "@sincos", "smoothstep": "smoothstep({0}, {1}, {2})", "step": "step({0}, {1})",
+    "transpose": "transpose({0})", "asfloat": "@asfloat", "asint": "@asint", "asuint": "@asuint",
+    "countbits": "@countbits", "firstbithigh": "@firstbithigh", "firstbitlow": "@firstbitlow",
+    "reversebits": "@reversebits", "f16tof32": "@f16tof32", "f32tof16": "@f32tof16",
+    "D3DCOLORtoUBYTE4": "ivec4({0}.zyxw * 255.001953)",
+}

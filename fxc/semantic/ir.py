@@ -340,3 +340,34 @@ def walk(node):
                 stack.append(v)
             elif isinstance(v, tuple):
                 stack.extend(x for x in v if isinstance(x, (Expr, Stmt, Case)))
+
+
+def transform(node, fn):
+    """A copy of node with fn applied bottom-up to every expression (fn returns a node or None
+    to keep it); statements are rebuilt around their new expressions."""
+    import dataclasses
+
+    def visit(n):
+        if not isinstance(n, (Expr, Stmt, Case)):
+            return n
+        changes = {}
+        for f in dataclasses.fields(n):
+            if f.name in ("type", "span", "var", "func", "resolved", "decl"):
+                continue
+            v = getattr(n, f.name)
+            if isinstance(v, (Expr, Stmt, Case)):
+                nv = visit(v)
+                if nv is not v:
+                    changes[f.name] = nv
+            elif isinstance(v, tuple) and any(isinstance(x, (Expr, Stmt, Case)) for x in v):
+                nv = tuple(visit(x) for x in v)
+                if any(a is not b for a, b in zip(nv, v)):
+                    changes[f.name] = nv
+        if changes:
+            n = dataclasses.replace(n, **changes)
+        if isinstance(n, Expr):
+            out = fn(n)
+            return n if out is None else out
+        return n
+
+    return visit(node)

@@ -1,0 +1,1 @@
+"""Back ends: GLSL dialects, SPIR-V through glslang, reflection."""

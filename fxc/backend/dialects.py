@@ -1,0 +1,29 @@
+"""THE table of GLSL dialect differences.  The emitter asks it; no dialect test lives elsewhere."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Dialect:
+    name: str
+    version: str                    # the #version line
+    es: bool = False                # precision qualifiers, no implicit int -> float
+    doubles: bool = False           # double precision types exist
+    scalar_swizzle: bool = False    # `f.xxx` on a scalar
+    uniform_block: bool = False     # uniforms live in one std140 block (Vulkan)
+    explicit_bindings: bool = False # layout(set, binding) on samplers, locations on varyings
+    gpu_shader5: str | None = None  # how to get bitCount & co: None built in, an extension name, or "" none
+    texture_query_levels: bool = False
+    derivative_control: bool = False  # dFdxCoarse / dFdxFine
+    mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
+
+
+DIALECTS = {
+    "glsl330": Dialect("glsl330", "#version 330 core", gpu_shader5="GL_ARB_gpu_shader5"),
+    "es300": Dialect("es300", "#version 300 es", es=True, gpu_shader5=""),
+    "glsl450": Dialect("glsl450", "#version 450", doubles=True, scalar_swizzle=True, uniform_block=True,
+                       explicit_bindings=True, texture_query_levels=True, derivative_control=True,
+                       mix_select_any=True),
+}

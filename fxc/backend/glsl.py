@@ -1,0 +1,670 @@
+"""GLSL from a StageProgram, for each dialect of `dialects.DIALECTS`.
+
+Conventions (DESIGN.md): an HLSL floatRxC is a GLSL matRxC whose column i is HLSL row i, so
+`mul(v, M)` is `M * v`, `mul(M, v)` is `v * M` and `mul(A, B)` is `B * A`; HLSL's `*` on two
+matrices is `matrixCompMult`.  Direct3D's clip space is mapped to GL's at the end of the vertex
+shader (y flipped, z from [0, w] to [-w, w]); with textures uploaded top row first, texture
+coordinate (0,0) is the top-left texel, render targets are not upside down when sampled, and
+VPOS grows downwards.  Everything GLSL lacks is a helper function written only when used.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+
+from ..diagnostics import Diagnostics
+from ..semantic import intrinsics, ir
+from ..semantic import types as T
+from ..semantic.types import Kind
+from ..lower.program import Access, StageProgram
+from . import helpers
+from .dialects import Dialect
+from .names import glsl_name
+
+# precedence of GLSL's operators; higher binds tighter
+COMMA, ASSIGN, COND, LOGOR, LOGXOR, LOGAND, BITOR, BITXOR, BITAND, EQUALITY, RELATIONAL, SHIFT, ADD, \
+    MUL, UNARY, POSTFIX, PRIMARY = range(1, 18)
+BINARY_PREC = {"||": LOGOR, "&&": LOGAND, "|": BITOR, "^": BITXOR, "&": BITAND, "==": EQUALITY,
+               "!=": EQUALITY, "<": RELATIONAL, ">": RELATIONAL, "<=": RELATIONAL, ">=": RELATIONAL,
+               "<<": SHIFT, ">>": SHIFT, "+": ADD, "-": ADD, "*": MUL, "/": MUL, "%": MUL}
+VECTOR_COMPARE = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">=": "greaterThanEqual",
+                  "==": "equal", "!=": "notEqual"}
+SWIZZLE = "xyzw"
+
+
+class Unsupported(Exception):
+    """A construct this back end cannot express; reported with its span."""
+
+    def __init__(self, message: str, span=None):
+        super().__init__(message)
+        self.message = message
+        self.span = span
+
+
+def float_literal(v: float) -> str:
+    """A GLSL literal that reads back as exactly this 32-bit value."""
+    if math.isnan(v):
+        return "uintBitsToFloat(0x7fc00000u)"
+    if math.isinf(v):
+        return "uintBitsToFloat(0x7f800000u)" if v > 0 else "uintBitsToFloat(0xff800000u)"
+    v = struct.unpack("f", struct.pack("f", v))[0]
+    text = repr(float(v))
+    if "e" not in text and "." not in text:
+        text += ".0"
+    return text
+
+
+class Emitter:
+    def __init__(self, prog: StageProgram, dialect: Dialect, diags: Diagnostics):
+        self.p = prog
+        self.d = dialect
+        self.diags = diags
+        self.helpers: dict[tuple, str] = {}
+        self.extensions: set[str] = set()
+        self.names: dict[int, str] = {}          # variable uid -> GLSL name
+        self.fn_names: dict[int, str] = {}       # function uid -> GLSL name
+        self.lines: list[str] = []
+        self.depth = 0
+        self.temp = 0
+
+    # ------------------------------------------------------------------ types
+
+    def scalar(self, kind: Kind) -> str:
+        if kind is Kind.BOOL:
+            return "bool"
+        if kind.is_int:
+            return "uint" if kind in T.UNSIGNED_KINDS else "int"
+        if kind is Kind.DOUBLE and self.d.doubles:
+            return "double"
+        return "float"
+
+    def type(self, t: T.Type) -> str:
+        if isinstance(t, T.Scalar):
+            return self.scalar(t.kind)
+        if isinstance(t, T.Vector):
+            base = self.scalar(t.kind)
+            if t.size == 1:
+                return base
+            return {"float": "vec", "double": "dvec", "int": "ivec", "uint": "uvec", "bool": "bvec"}[base] + str(t.size)
+        if isinstance(t, T.Matrix):
+            if t.rows == 1 or t.cols == 1:
+                raise Unsupported(f"'{t}' matrices with one row or column are not supported by the GLSL back end")
+            if not t.kind.is_float:
+                raise Unsupported(f"'{t}': GLSL has no integer or bool matrices")
+            prefix = "dmat" if self.scalar(t.kind) == "double" else "mat"
+            return f"{prefix}{t.rows}" if t.rows == t.cols else f"{prefix}{t.rows}x{t.cols}"
+        if isinstance(t, T.Struct):
+            return glsl_name(t.name) if t.name else f"fxc_struct{t.uid}"
+        if isinstance(t, T.Array):
+            return self.type(t.element) + f"[{t.size}]"
+        if isinstance(t, T.Void):
+            return "void"
+        if isinstance(t, T.Sampler):
+            return {None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D", "cube": "samplerCube"}[t.dim]
+        raise Unsupported(f"'{t}' values cannot be used here in GLSL")
+
+    def decl(self, t: T.Type, name: str) -> str:
+        """A declaration `T name[N]` (GLSL puts array sizes after the name)."""
+        dims = ""
+        while isinstance(t, T.Array):
+            dims += f"[{t.size}]"
+            t = t.element
+        prec = "mediump " if self.d.es and isinstance(t, T.Numeric) and t.kind in (
+            Kind.HALF, Kind.MIN16FLOAT, Kind.MIN10FLOAT) else ""
+        return f"{prec}{self.type(t)} {name}{dims}"
+
+    # ------------------------------------------------------------------ names
+
+    def var_name(self, v: ir.Variable) -> str:
+        name = self.names.get(v.uid)
+        if name is None:
+            base = glsl_name(v.name)
+            name, k = base, 2
+            taken = set(self.names.values())
+            while name in taken:
+                name, k = f"{base}_{k}", k + 1
+            self.names[v.uid] = name
+        return name
+
+    def helper(self, kind: str, t: str, extra: str = "") -> str:
+        name, code = helpers.helper(kind, t, extra)
+        self.helpers.setdefault((kind, t), code)
+        return name
+
+    # ------------------------------------------------------------------ expressions
+
+    def expr(self, e: ir.Expr, min_prec: int = COMMA) -> str:
+        text, prec = self._expr(e)
+        return f"({text})" if prec < min_prec else text
+
+    def _expr(self, e: ir.Expr) -> tuple[str, int]:
+        method = getattr(self, "e_" + type(e).__name__)
+        return method(e)
+
+    def literal(self, value, t: T.Type) -> str:
+        if isinstance(t, T.Scalar):
+            k = t.kind
+            if k is Kind.BOOL:
+                return "true" if value else "false"
+            if k.is_int:
+                if k in T.UNSIGNED_KINDS:
+                    return f"{int(value) & 0xFFFFFFFF}u"
+                return str(int(value))
+            return float_literal(float(value))
+        if isinstance(t, T.Vector):
+            comps = [self.literal(c, T.Scalar(t.kind)) for c in value]
+            if t.size == 1:
+                return comps[0]
+            if len(set(comps)) == 1:
+                return f"{self.type(t)}({comps[0]})"
+            return f"{self.type(t)}({', '.join(comps)})"
+        if isinstance(t, T.Matrix):
+            comps = [self.literal(c, T.Scalar(t.kind)) for row in value for c in row]
+            return f"{self.type(t)}({', '.join(comps)})"
+        if isinstance(t, T.Array):
+            return f"{self.type(t)}({', '.join(self.literal(v, t.element) for v in value)})"
+        if isinstance(t, T.Struct):
+            return f"{self.type(t)}({', '.join(self.literal(v, f.type) for v, f in zip(value, t.fields))})"
+        raise Unsupported(f"a constant of type '{t}' has no GLSL form")
+
+    def e_Const(self, e: ir.Const):
+        text = self.literal(e.value, e.type)
+        return text, UNARY if text.startswith("-") else PRIMARY
+
+    def e_VarRef(self, e: ir.VarRef):
+        return self.var_name(e.var), PRIMARY
+
+    def e_Swizzle(self, e: ir.Swizzle):
+        bt = e.base.type
+        if isinstance(bt, T.Scalar) or (isinstance(bt, T.Vector) and bt.size == 1):
+            base = self.expr(e.base, POSTFIX)
+            if len(e.components) == 1:
+                return base, PRIMARY
+            return f"{self.type(e.type)}({self.expr(e.base, ASSIGN)})", PRIMARY
+        return f"{self.expr(e.base, POSTFIX)}.{''.join(SWIZZLE[c] for c in e.components)}", POSTFIX
+
+    def e_MatrixSwizzle(self, e: ir.MatrixSwizzle):
+        base = self.expr(e.base, POSTFIX)
+        parts = [f"{base}[{r}][{c}]" for r, c in e.elements]
+        if len(parts) == 1:
+            return parts[0], POSTFIX
+        return f"{self.type(e.type)}({', '.join(parts)})", PRIMARY
+
+    def e_Index(self, e: ir.Index):
+        return f"{self.expr(e.base, POSTFIX)}[{self.expr(e.index)}]", POSTFIX
+
+    def e_FieldRef(self, e: ir.FieldRef):
+        return f"{self.expr(e.base, POSTFIX)}.{glsl_name(e.field)}", POSTFIX
+
+    def e_Unary(self, e: ir.Unary):
+        if e.op == "!" and not isinstance(e.type, T.Scalar) and not T.is_scalarish(e.type):
+            return f"not({self.expr(e.operand, ASSIGN)})", PRIMARY
+        operand = self.expr(e.operand, UNARY)
+        if operand.startswith(e.op):
+            operand = f"({operand})"
+        return e.op + operand, UNARY
+
+    def e_Binary(self, e: ir.Binary):
+        op, lt = e.op, e.left.type
+        vector = isinstance(lt, (T.Vector, T.Matrix)) and not T.is_scalarish(lt)
+        if op in VECTOR_COMPARE and vector:
+            if isinstance(lt, T.Matrix):
+                raise Unsupported("comparing matrices is not supported by the GLSL back end", e.span)
+            return f"{VECTOR_COMPARE[op]}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+        if op in ("&&", "||") and vector:
+            u = f"uvec{lt.size}"
+            sym = "&" if op == "&&" else "|"
+            return (f"{self.type(e.type)}({u}({self.expr(e.left, ASSIGN)}) {sym} "
+                    f"{u}({self.expr(e.right, ASSIGN)}))"), PRIMARY
+        kind = T.kind_of(lt)
+        if op == "*" and isinstance(lt, T.Matrix) and isinstance(e.right.type, T.Matrix):
+            return f"matrixCompMult({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+        if op in ("/", "%") and kind is not None and kind.is_int and kind not in T.UNSIGNED_KINDS:
+            h = self.helper("idiv", self.type(lt))
+            if op == "%":
+                h = self.helper("imod", self.type(lt))
+            return f"{h}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+        if op == "%" and kind is not None and kind.is_float:
+            h = self.helper("fmod", self.type(lt))
+            return f"{h}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+        prec = BINARY_PREC[op]
+        return f"{self.expr(e.left, prec)} {op} {self.expr(e.right, prec + 1)}", prec
+
+    def e_Assign(self, e: ir.Assign):
+        target = self.lvalue(e.target)
+        if e.op == "=":
+            return f"{target} = {self.expr(e.value, ASSIGN)}", ASSIGN
+        op = e.op[:-1]
+        tt = e.target.type
+        kind = T.kind_of(tt)
+        value_t = e.value.type
+        special = (op in ("/", "%") and kind is not None and kind.is_int and kind not in T.UNSIGNED_KINDS) \
+            or (op == "%" and kind is not None and kind.is_float) \
+            or (op == "*" and isinstance(tt, T.Matrix) and isinstance(value_t, T.Matrix)) \
+            or (value_t != tt)
+        if special:
+            combined = ir.Binary(value_t if value_t != tt else tt, op,
+                                 e.target if value_t == tt else ir.Convert(value_t, e.target), e.value)
+            rhs = self.expr(combined, ASSIGN)
+            if value_t != tt:
+                rhs = self.convert_text(rhs, value_t, tt)
+            return f"{target} = {rhs}", ASSIGN
+        return f"{target} {e.op} {self.expr(e.value, ASSIGN)}", ASSIGN
+
+    def lvalue(self, e: ir.Expr) -> str:
+        if isinstance(e, ir.Swizzle) and (isinstance(e.base.type, T.Scalar) or T.is_scalarish(e.base.type)):
+            return self.lvalue(e.base)
+        if isinstance(e, ir.MatrixSwizzle):
+            if len(e.elements) != 1:
+                raise Unsupported("writing several matrix elements through one swizzle is not supported", e.span)
+            r, c = e.elements[0]
+            return f"{self.expr(e.base, POSTFIX)}[{r}][{c}]"
+        return self.expr(e, UNARY)
+
+    def e_IncDec(self, e: ir.IncDec):
+        target = self.lvalue(e.target)
+        return (f"{e.op}{target}", UNARY) if e.prefix else (f"{target}{e.op}", POSTFIX)
+
+    def e_Conditional(self, e: ir.Conditional):
+        ct = e.cond.type
+        if isinstance(ct, T.Scalar) or T.is_scalarish(ct):
+            return (f"{self.expr(e.cond, LOGOR)} ? {self.expr(e.then, ASSIGN)} : "
+                    f"{self.expr(e.otherwise, ASSIGN)}"), COND
+        kind = T.kind_of(e.type)
+        if kind is not None and kind.is_float or self.d.mix_select_any:
+            return (f"mix({self.expr(e.otherwise, ASSIGN)}, {self.expr(e.then, ASSIGN)}, "
+                    f"{self.expr(e.cond, ASSIGN)})"), PRIMARY
+        n = e.type.size
+        t = self.type(e.type)
+        code = (f"{t} fxc_select({self.type(ct)} c, {t} a, {t} b)\n{{\n    return {t}("
+                + ", ".join(f"c[{k}] ? a[{k}] : b[{k}]" for k in range(n)) + ");\n}")
+        self.helpers.setdefault(("select", t), code)
+        return f"fxc_select({self.expr(e.cond, ASSIGN)}, {self.expr(e.then, ASSIGN)}, {self.expr(e.otherwise, ASSIGN)})", PRIMARY
+
+    def e_Comma(self, e: ir.Comma):
+        return ", ".join(self.expr(x, ASSIGN) for x in e.exprs), COMMA
+
+    def e_Convert(self, e: ir.Convert):
+        src, dst = e.operand.type, e.type
+        if isinstance(e.operand, ir.Const) and T.is_flat_numeric(src) and T.is_flat_numeric(dst):
+            from ..semantic.fold import convert
+            return self.e_Const(ir.Const(dst, convert(e.operand.value, src, dst)))
+        if src == dst:
+            return self._expr(e.operand)
+        return self.convert_text(self.expr(e.operand, ASSIGN), src, dst, e.operand), PRIMARY
+
+    def convert_text(self, text: str, src: T.Type, dst: T.Type, operand: ir.Expr | None = None) -> str:
+        if isinstance(dst, (T.Struct, T.Array)):
+            if T.is_scalarish(src):
+                return self.splat_aggregate(text, src, dst)
+            raise Unsupported(f"converting '{src}' to '{dst}' is not supported by the GLSL back end",
+                              operand.span if operand is not None else None)
+        if isinstance(src, (T.Texture, T.Sampler)) or isinstance(dst, (T.Texture, T.Sampler)):
+            return text
+        ss, ds = T.shape_of(src), T.shape_of(dst)
+        if T.is_scalarish(src):
+            if isinstance(src, (T.Vector, T.Matrix)) and T.components(src) == 1 and ss:
+                text = f"{text}.x" if isinstance(src, T.Vector) else f"{text}[0][0]"
+            if isinstance(dst, T.Matrix):
+                return f"{self.helper('splat_matrix', self.type(dst))}(float({text}))"
+            return f"{self.type(dst)}({text})"
+        if isinstance(dst, T.Scalar):
+            first = f"{text}[0][0]" if isinstance(src, T.Matrix) else f"{text}.x"
+            return first if src.kind == dst.kind else f"{self.type(dst)}({first})"
+        if isinstance(src, T.Vector) and isinstance(dst, T.Vector):
+            if dst.size < src.size:
+                text = f"{text}.{SWIZZLE[:dst.size]}" if dst.size > 1 else f"{text}.x"
+            return text if src.kind == dst.kind else f"{self.type(dst)}({text})"
+        if isinstance(src, T.Matrix) and isinstance(dst, T.Matrix):
+            return f"{self.type(dst)}({text})"
+        return f"{self.type(dst)}({text})"
+
+    def splat_aggregate(self, text: str, src: T.Type, dst: T.Type) -> str:
+        def build(t: T.Type) -> str:
+            if isinstance(t, T.Struct):
+                return f"{self.type(t)}({', '.join(build(f.type) for f in t.fields)})"
+            if isinstance(t, T.Array):
+                return f"{self.type(t)}({', '.join(build(t.element) for _ in range(t.size))})"
+            return self.convert_text(text, src, t)
+        return build(dst)
+
+    def e_Construct(self, e: ir.Construct):
+        t = e.type
+        if isinstance(t, (T.Scalar, T.Vector, T.Matrix)):
+            if isinstance(t, T.Scalar):
+                return self.convert_text(self.expr(e.args[0], ASSIGN), e.args[0].type, t), PRIMARY
+            if isinstance(t, T.Matrix) and any(isinstance(a.type, T.Matrix) for a in e.args) and len(e.args) > 1:
+                raise Unsupported("building a matrix from a matrix and other values is not supported", e.span)
+            return f"{self.type(t)}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
+        from ..semantic.fold import NotConstant, fold
+        try:
+            return self.e_Const(ir.Const(t, fold(e, {})))
+        except NotConstant:
+            pass
+        return self.aggregate(e), PRIMARY
+
+    def aggregate(self, e: ir.Construct) -> str:
+        """An array or struct from a flat list of leaves: regrouped element by element."""
+        leaves = list(e.args)
+        if all(not T.is_flat_numeric(x.type) or x.type == self._element(e.type, k)
+               for k, x in enumerate(leaves)) and len(leaves) == self._count(e.type):
+            return f"{self.type(e.type)}({', '.join(self.expr(x, ASSIGN) for x in leaves)})"
+        comps: list[str] = []
+        for x in leaves:
+            n = T.components(x.type)
+            if n == 1:
+                comps.append(self.convert_text(self.expr(x, ASSIGN), x.type, T.Scalar(x.type.kind)))
+                continue
+            if not isinstance(x, (ir.VarRef, ir.Const, ir.Swizzle, ir.FieldRef, ir.Index)):
+                raise Unsupported("this initialiser list splits a computed value across elements; "
+                                  "use a temporary variable", x.span)
+            base = self.expr(x, POSTFIX)
+            if isinstance(x.type, T.Vector):
+                comps += [f"{base}.{SWIZZLE[k]}" for k in range(n)]
+            else:
+                comps += [f"{base}[{r}][{c}]" for r in range(x.type.rows) for c in range(x.type.cols)]
+
+        def build(t: T.Type) -> str:
+            if isinstance(t, T.Struct):
+                return f"{self.type(t)}({', '.join(build(f.type) for f in t.fields)})"
+            if isinstance(t, T.Array):
+                return f"{self.type(t)}({', '.join(build(t.element) for _ in range(t.size))})"
+            n = T.components(t)
+            parts = [comps.pop(0) for _ in range(n)]
+            return parts[0] if isinstance(t, T.Scalar) else f"{self.type(t)}({', '.join(parts)})"
+        return build(e.type)
+
+    @staticmethod
+    def _count(t: T.Type) -> int:
+        return t.size if isinstance(t, T.Array) else len(t.fields)
+
+    @staticmethod
+    def _element(t: T.Type, k: int) -> T.Type | None:
+        if isinstance(t, T.Array):
+            return t.element
+        return t.fields[k].type if k < len(t.fields) else None
+
+    def e_Call(self, e: ir.Call):
+        name = self.fn_names[e.func.uid]
+        return f"{name}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
+
+    def e_IntrinsicCall(self, e: ir.IntrinsicCall):
+        return self.intrinsic(e.name, e.args, e), PRIMARY
+
+    def e_MethodCall(self, e: ir.MethodCall):
+        return self.method(e), PRIMARY
+
+    # ------------------------------------------------------------------ intrinsics
+
+    def intrinsic(self, name: str, args, e) -> str:
+        a = [self.expr(x, ASSIGN) for x in args]
+        if name == "mul":
+            return self.mul(args, a)
+        if name.startswith("tex"):
+            return self.tex(name, args, a, e)
+        template = intrinsics.GLSL.get(name)
+        if template is None:
+            raise Unsupported(f"'{name}' is not supported by the GLSL back end", e.span)
+        if not template.startswith("@"):
+            return template.format(*a)
+        return self.intrinsic_helper(template[1:], args, a, e)
+
+    def intrinsic_helper(self, h: str, args, a, e) -> str:
+        t0 = self.type(args[0].type) if args else ""
+        scalar0 = bool(args) and T.is_scalarish(args[0].type)
+        if h in ("all", "any"):
+            if scalar0:
+                return f"bool({a[0]})"
+            bt = "bvec" + str(T.components(args[0].type))
+            return f"{h}({bt}({a[0]}))"
+        if h in ("fmod", "clip", "sincos", "modf", "frexp", "lit", "isfinite", "sign"):
+            return f"{self.helper(h, t0)}({', '.join(a)})"
+        if h == "dot":
+            kind = T.kind_of(args[0].type)
+            if kind.is_float or scalar0:
+                return f"dot({a[0]}, {a[1]})" if not scalar0 else f"({a[0]} * {a[1]})"
+            return f"{self.helper('dot', t0, self.scalar(kind))}({a[0]}, {a[1]})"
+        if h.startswith(("ddx_", "ddy_")):
+            base = "dFdx" if h.startswith("ddx") else "dFdy"
+            if self.d.derivative_control:
+                return f"{base}{h[4:].capitalize()}({a[0]})"
+            return f"{base}({a[0]})"
+        if h in ("asfloat", "asint", "asuint"):
+            src = T.kind_of(args[0].type)
+            if h == "asfloat":
+                fn = {Kind.INT: "intBitsToFloat", Kind.UINT: "uintBitsToFloat"}.get(src)
+            elif h == "asint":
+                fn = "floatBitsToInt" if src.is_float else None
+            else:
+                fn = "floatBitsToUint" if src.is_float else None
+            if fn is None:
+                return f"{self.type(e.type)}({a[0]})"
+            return f"{fn}({a[0]})"
+        if h in ("countbits", "firstbithigh", "firstbitlow", "reversebits"):
+            self.need_gpu_shader5(e)
+            fn = {"countbits": "bitCount", "firstbithigh": "findMSB", "firstbitlow": "findLSB",
+                  "reversebits": "bitfieldReverse"}[h]
+            text = f"{fn}({a[0]})"
+            return f"{self.type(e.type)}({text})" if h == "countbits" else text
+        if h in ("f16tof32", "f32tof16"):
+            if not scalar0:
+                raise Unsupported(f"vector '{h}' is not supported by the GLSL back end", e.span)
+            if h == "f16tof32":
+                return f"unpackHalf2x16({a[0]}).x"
+            return f"packHalf2x16(vec2({a[0]}, 0.0))"
+        raise Unsupported(f"'{h}' is not supported by the GLSL back end", e.span)
+
+    def need_gpu_shader5(self, e) -> None:
+        ext = self.d.gpu_shader5
+        if ext == "":
+            raise Unsupported(f"'{e.name}' needs bit operations that {self.d.name} does not have", e.span)
+        if ext:
+            self.extensions.add(ext)
+
+    def mul(self, args, a) -> str:
+        at, bt = args[0].type, args[1].type
+        if T.is_scalarish(at) or T.is_scalarish(bt):
+            return f"({a[0]} * {a[1]})"
+        if isinstance(at, T.Vector) and isinstance(bt, T.Vector):
+            return f"dot({a[0]}, {a[1]})"
+        if isinstance(at, T.Vector):
+            return f"({a[1]} * {a[0]})"  # mul(v, M) = M * v
+        if isinstance(bt, T.Vector):
+            return f"({a[1]} * {a[0]})"  # mul(M, v) = v * M
+        return f"({a[1]} * {a[0]})"      # mul(A, B) = B * A
+
+    def sampler_ref(self, x: ir.Expr) -> str:
+        """The combined sampler for a DX9 sampler expression."""
+        root, index = x, ""
+        if isinstance(x, ir.Index):
+            root, index = x.base, f"[{self.expr(x.index)}]"
+        if isinstance(root, ir.VarRef):
+            if root.var.storage == "global":
+                b = self.p.samplers.get((root.var.uid, None))
+                if b is not None:
+                    return b.name + index
+            return self.var_name(root.var) + index
+        raise Unsupported("this sampler expression is not supported by the GLSL back end", x.span)
+
+    def tex(self, name: str, args, a, e) -> str:
+        s = self.sampler_ref(args[0])
+        base = name.rstrip("0123456789")
+        for suffix in ("bias", "grad", "lod", "proj"):
+            if name.endswith(suffix):
+                kind = suffix
+                break
+        else:
+            kind = "grad" if len(args) == 4 else ""
+        dims = {"tex1D": 1, "tex2D": 2, "tex3D": 3, "texCUBE": 3}
+        n = next(v for k, v in dims.items() if name.startswith(k))
+        sw = SWIZZLE[:n] if n > 1 else "x"
+        if kind == "":
+            return f"texture({s}, {a[1]})"
+        if kind == "lod":
+            return f"textureLod({s}, {a[1]}.{sw}, {a[1]}.w)"
+        if kind == "bias":
+            return f"texture({s}, {a[1]}.{sw}, {a[1]}.w)"
+        if kind == "proj":
+            if name.startswith("texCUBE"):
+                return f"texture({s}, {a[1]}.xyz / {a[1]}.w)"
+            return f"textureProj({s}, {a[1]})"
+        return f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+
+    def method(self, e: ir.MethodCall) -> str:
+        obj_t = e.obj.type
+        if isinstance(obj_t, T.Object):
+            raise Unsupported(f"geometry shader stream method '{e.name}' is not supported", e.span)
+        tvar = e.obj.var if isinstance(e.obj, ir.VarRef) else None
+        if tvar is None:
+            raise Unsupported("texture methods on expressions other than a texture parameter are not supported", e.span)
+        a = [self.expr(x, ASSIGN) for x in e.args]
+        svar = e.args[0].var if e.args and isinstance(e.args[0], ir.VarRef) and isinstance(e.args[0].type, T.Sampler) else None
+        b = self.p.samplers.get((tvar.uid, svar.uid if svar else None))
+        s = b.name if b is not None else glsl_name(tvar.name)
+        name = e.name
+        rest = a[1:] if svar is not None else a
+        if name == "Sample":
+            return f"textureOffset({s}, {rest[0]}, {rest[1]})" if len(rest) > 1 else f"texture({s}, {rest[0]})"
+        if name == "SampleLevel":
+            return f"textureLodOffset({s}, {rest[0]}, {rest[1]}, {rest[2]})" if len(rest) > 2 else \
+                f"textureLod({s}, {rest[0]}, {rest[1]})"
+        if name == "SampleBias":
+            return f"textureOffset({s}, {rest[0]}, {rest[2]}, {rest[1]})" if len(rest) > 2 else \
+                f"texture({s}, {rest[0]}, {rest[1]})"
+        if name == "SampleGrad":
+            return f"textureGradOffset({s}, {', '.join(rest)})" if len(rest) > 3 else \
+                f"textureGrad({s}, {', '.join(rest)})"
+        if name in ("SampleCmp", "SampleCmpLevelZero"):
+            n = T.components(e.args[1].type)
+            coord = f"vec{n + 1}({rest[0]}, {rest[1]})"
+            return f"textureLod({s}, {coord}, 0.0)" if name == "SampleCmpLevelZero" else f"texture({s}, {coord})"
+        if name == "Load":
+            n = T.components(e.args[0].type)
+            loc = a[0]
+            if n == 1:
+                return f"texelFetch({s}, {loc})"
+            coord = f"{loc}.{SWIZZLE[:n - 1]}" if n > 2 else f"{loc}.x"
+            return f"texelFetch({s}, {coord}, {loc}.{SWIZZLE[n - 1]})"
+        if name == "Gather":
+            return f"textureGather({s}, {rest[0]})"
+        raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    # ------------------------------------------------------------------ statements
+
+    def line(self, text: str) -> None:
+        self.lines.append("    " * self.depth + text)
+
+    def stmt(self, s: ir.Stmt) -> None:
+        getattr(self, "s_" + type(s).__name__)(s)
+
+    def s_Block(self, s: ir.Block):
+        self.line("{")
+        self.depth += 1
+        for x in s.stmts:
+            self.stmt(x)
+        self.depth -= 1
+        self.line("}")
+
+    def body(self, s: ir.Stmt):
+        if isinstance(s, ir.Block):
+            self.s_Block(s)
+        else:
+            self.depth += 1
+            self.stmt(s)
+            self.depth -= 1
+
+    def s_Local(self, s: ir.Local):
+        d = self.decl(s.var.type, self.var_name(s.var))
+        if s.init is None:
+            self.line(d + ";")
+        else:
+            self.line(f"{d} = {self.expr(s.init, ASSIGN)};")
+
+    def s_ExprStmt(self, s: ir.ExprStmt):
+        self.line(self.expr(s.expr) + ";")
+
+    def s_If(self, s: ir.If):
+        self.line(f"if ({self.expr(s.cond)})")
+        self.body(s.then if s.otherwise is None or not isinstance(s.then, ir.If) else ir.Block((s.then,)))
+        if s.otherwise is not None:
+            self.line("else")
+            self.body(s.otherwise)
+
+    def s_For(self, s: ir.For):
+        # HLSL's for-loop variable outlives the loop (legacy scoping): declare it before
+        for x in s.init:
+            self.stmt(x)
+        cond = "" if s.cond is None else self.expr(s.cond)
+        step = "" if s.step is None else self.expr(s.step)
+        self.line(f"for (; {cond}; {step})")
+        self.body(s.body)
+
+    def s_While(self, s: ir.While):
+        self.line(f"while ({self.expr(s.cond)})")
+        self.body(s.body)
+
+    def s_DoWhile(self, s: ir.DoWhile):
+        self.line("do")
+        self.body(s.body)
+        self.line(f"while ({self.expr(s.cond)});")
+
+    def s_Switch(self, s: ir.Switch):
+        self.line(f"switch ({self.expr(s.expr)})")
+        self.line("{")
+        for k, c in enumerate(s.cases):
+            self.line("default:" if c.value is None else f"case {c.value}:")
+            self.depth += 1
+            for x in c.body:
+                self.stmt(x)
+            if k == len(s.cases) - 1 and not c.body:
+                self.line("break;")
+            self.depth -= 1
+        self.line("}")
+
+    def s_Break(self, s):
+        self.line("break;")
+
+    def s_Continue(self, s):
+        self.line("continue;")
+
+    def s_Discard(self, s):
+        self.line("discard;")
+
+    def s_Return(self, s: ir.Return):
+        self.line("return;" if s.value is None else f"return {self.expr(s.value)};")
+
+    # ------------------------------------------------------------------ functions
+
+    def param(self, p: ir.Variable, fn: ir.Function) -> str:
+        q = "" if p.direction == "in" else p.direction + " "
+        if isinstance(p.type, T.Sampler) and p.type.dim is None:
+            return f"{q}{self.generic_sampler_type(p, fn)} {self.var_name(p)}"
+        return q + self.decl(p.type, self.var_name(p))
+
+    def generic_sampler_type(self, p: ir.Variable, fn: ir.Function) -> str:
+        for n in ir.walk(fn.body):
+            if isinstance(n, ir.IntrinsicCall) and n.name.startswith("tex") and isinstance(n.args[0], ir.VarRef) \
+                    and n.args[0].var.uid == p.uid:
+                for prefix, t in (("texCUBE", "samplerCube"), ("tex3D", "sampler3D"), ("tex1D", "sampler1D")):
+                    if n.name.startswith(prefix):
+                        return t
+        return "sampler2D"
+
+    def function(self, fn: ir.Function) -> None:
+        params = ", ".join(self.param(p, fn) for p in fn.decl.params)
+        self.line(f"{self.type(fn.decl.return_type)} {self.fn_names[fn.decl.uid]}({params})")
+        self.s_Block(fn.body)
+        self.line("")
+
+    # ------------------------------------------------------------------ the shader
+
+
+def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str | None:
+    """The GLSL source of one stage, or None after reporting what cannot be expressed."""
+    from .stage import StageWriter
+    try:
+        return StageWriter(prog, dialect, diags).write()
+    except Unsupported as u:
+        diags.error("unsupported", u.message, u.span or prog.entry.decl.span)
+        return None

@@ -1,0 +1,37 @@
+"""Identifiers safe in GLSL: user names that GLSL reserves are renamed, ours never collide."""
+
+from __future__ import annotations
+
+GLSL_RESERVED = set("""
+attribute const uniform varying buffer shared coherent volatile restrict readonly writeonly atomic_uint
+layout centroid flat smooth noperspective patch sample break continue do for while switch case default
+if else subroutine in out inout float double int void bool true false invariant precise discard return
+mat2 mat3 mat4 dmat2 dmat3 dmat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4
+dmat2x2 dmat2x3 dmat2x4 dmat3x2 dmat3x3 dmat3x4 dmat4x2 dmat4x3 dmat4x4 vec2 vec3 vec4 ivec2 ivec3 ivec4
+bvec2 bvec3 bvec4 dvec2 dvec3 dvec4 uint uvec2 uvec3 uvec4 lowp mediump highp precision
+sampler1D sampler2D sampler3D samplerCube sampler1DShadow sampler2DShadow samplerCubeShadow
+sampler1DArray sampler2DArray sampler1DArrayShadow sampler2DArrayShadow isampler1D isampler2D isampler3D
+isamplerCube isampler1DArray isampler2DArray usampler1D usampler2D usampler3D usamplerCube
+usampler1DArray usampler2DArray sampler2DRect sampler2DRectShadow isampler2DRect usampler2DRect
+samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS isampler2DMS usampler2DMS sampler2DMSArray
+isampler2DMSArray usampler2DMSArray samplerCubeArray samplerCubeArrayShadow isamplerCubeArray
+usamplerCubeArray image1D image2D image3D struct common partition active asm class union enum typedef
+template this resource goto inline noinline public static extern external interface long short half
+fixed unsigned superp input output hvec2 hvec3 hvec4 fvec2 fvec3 fvec4 sampler3DRect filter sizeof
+cast namespace using texture main
+radians degrees sin cos tan asin acos atan pow exp log exp2 log2 sqrt inversesqrt abs sign floor trunc
+round roundEven ceil fract mod min max clamp mix step smoothstep isnan isinf floatBitsToInt
+floatBitsToUint intBitsToFloat uintBitsToFloat fma frexp ldexp length distance dot cross normalize
+faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse lessThan
+lessThanEqual greaterThan greaterThanEqual equal notEqual any all not textureSize textureLod
+textureProj textureGrad textureOffset texelFetch textureGather dFdx dFdy fwidth bitCount findMSB
+findLSB bitfieldReverse packHalf2x16 unpackHalf2x16 modf sinh cosh tanh asinh acosh atanh
+""".split())
+
+
+def glsl_name(name: str) -> str:
+    """A user identifier as GLSL may spell it."""
+    if name in GLSL_RESERVED or name.startswith("gl_") or "__" in name or \
+            name.startswith(("fxc_", "a_", "v_", "o_")):
+        return "u_" + name.replace("__", "_x_")
+    return name

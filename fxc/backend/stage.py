@@ -1,0 +1,238 @@
+"""A whole GLSL shader: declarations, helpers, the HLSL functions, and a `main` that moves the
+interface variables into the entry point's parameters and its results out again."""
+
+from __future__ import annotations
+
+from ..semantic import ir
+from ..semantic import types as T
+from ..lower.program import Access
+from .glsl import ASSIGN, Emitter, Unsupported, float_literal
+from .names import glsl_name
+
+_ES_PRECISION = ["precision highp float;", "precision highp int;", "precision highp sampler2D;",
+                 "precision highp sampler3D;", "precision highp samplerCube;",
+                 "precision highp sampler2DShadow;", "precision highp sampler2DArray;"]
+
+
+class StageWriter(Emitter):
+    def write(self) -> str:
+        p = self.p
+        for uid_fn in p.functions:
+            self.fn_names[uid_fn.decl.uid] = self.function_name(uid_fn)
+        for g in p.uniforms:
+            self.names[g.uid] = glsl_name(g.name)
+        for g in p.consts + p.statics:
+            self.names[g.var.uid] = glsl_name(g.var.name)
+        body_lines = self.functions_and_main()
+        out = [self.d.version]
+        out += [f"#extension {e} : require" for e in sorted(self.extensions)]
+        if self.d.es:
+            out += _ES_PRECISION
+        out.append("")
+        for st in p.structs:
+            out.append(f"struct {self.type(st)}")
+            out.append("{")
+            out += [f"    {self.decl(f.type, glsl_name(f.name))};" for f in st.fields]
+            out.append("};")
+            out.append("")
+        out += self.uniform_lines()
+        out += self.interface_lines()
+        for g in p.consts:
+            value = self.literal(g.value, g.var.type) if g.value is not None else None
+            if value is None:
+                raise Unsupported(f"constant '{g.var.name}' has no constant value", g.var.span)
+            out.append(f"const {self.decl(g.var.type, self.names[g.var.uid])} = {value};")
+        for g in p.statics:
+            out.append(f"{self.decl(g.var.type, self.names[g.var.uid])};")
+        if p.consts or p.statics:
+            out.append("")
+        for code in self.helpers.values():
+            out += code.split("\n")
+            out.append("")
+        out += body_lines
+        return "\n".join(out).rstrip() + "\n"
+
+    def function_name(self, fn: ir.Function) -> str:
+        base = glsl_name(fn.decl.name)
+        taken = set(self.fn_names.values())
+        name, k = base, 2
+        while name in taken:
+            name, k = f"{base}_{k}", k + 1
+        return name
+
+    # ------------------------------------------------------------------ declarations
+
+    def uniform_lines(self) -> list[str]:
+        out = []
+        p = self.p
+        numeric = [g for g in p.uniforms if not isinstance(_elem(g.type), (T.Texture, T.Sampler, T.Object))]
+        if self.d.uniform_block and numeric:
+            out.append("layout(std140, set = 0, binding = 0) uniform fxc_Parameters")
+            out.append("{")
+            out += [f"    {self.decl(g.type, self.names[g.uid])};" for g in numeric]
+            out.append("};")
+        else:
+            out += [f"uniform {self.decl(g.type, self.names[g.uid])};" for g in numeric]
+        for b in p.samplers.values():
+            if self.d.es and "1D" in b.glsl_type:
+                raise Unsupported(f"{self.d.name} has no 1D textures (sampler '{b.name}')")
+            layout = f"layout(set = 0, binding = {b.binding + 1}) " if self.d.explicit_bindings else ""
+            out.append(f"{layout}uniform {b.glsl_type} {glsl_name(b.name)};")
+        if out:
+            out.append("")
+        return out
+
+    def interface_lines(self) -> list[str]:
+        out = []
+        p = self.p
+        seen = set()
+        for accs in p.inputs_by_param.values():
+            for a in accs:
+                if a.var is None or a.var.name in seen:
+                    continue
+                seen.add(a.var.name)
+                if p.stage == "vs":
+                    out.append(f"layout(location = {a.var.location}) in {self.type(a.var.type)} {a.var.name};")
+                else:
+                    out.append(self.varying("in", a.var))
+        for accs in p.outputs_by_param.values():
+            for a in accs:
+                if a.var is None or a.var.name in seen:
+                    continue
+                seen.add(a.var.name)
+                if p.stage == "vs":
+                    out.append(self.varying("out", a.var))
+                else:
+                    out.append(f"layout(location = {a.var.location}) out vec4 {a.var.name};")
+        if out:
+            out.append("")
+        return out
+
+    def varying(self, direction: str, var) -> str:
+        interp = var.interpolation
+        if interp == "noperspective" and self.d.es:
+            interp = None
+        q = f"{interp} " if interp else ""
+        loc = f"layout(location = {var.location}) " if self.d.explicit_bindings and var.location is not None else ""
+        return f"{loc}{q}{direction} {self.type(var.type)} {var.name};"
+
+    # ------------------------------------------------------------------ code
+
+    def functions_and_main(self) -> list[str]:
+        for fn in self.p.functions:
+            self.function(fn)
+        self.main()
+        return self.lines
+
+    def main(self) -> None:
+        p = self.p
+        entry = p.entry
+        self.line("void main()")
+        self.line("{")
+        self.depth += 1
+        for g in p.statics:
+            if g.init is not None:
+                self.line(f"{self.names[g.var.uid]} = {self.expr(g.init, ASSIGN)};")
+        args = []
+        for param in entry.decl.params:
+            name = f"fxc_{glsl_name(param.name)}"
+            self.line(self.decl(param.type, name) + ";")
+            for a in p.inputs_by_param.get(param.uid, ()):
+                self.line(f"{name}{_path(a.path)} = {self.read(a)};")
+            args.append(name)
+        call = f"{self.fn_names[entry.decl.uid]}({', '.join(args)})"
+        if entry.decl.return_type != T.VOID:
+            self.line(f"{self.decl(entry.decl.return_type, 'fxc_result')} = {call};")
+        else:
+            self.line(call + ";")
+        for param in entry.decl.params:
+            for a in p.outputs_by_param.get(param.uid, ()):
+                self.write_output(a, f"fxc_{glsl_name(param.name)}{_path(a.path)}")
+        for a in p.outputs_by_param.get("return", ()):
+            self.write_output(a, f"fxc_result{_path(a.path)}")
+        if p.stage == "vs":
+            # Direct3D clip space to GL's: y up in a target stored top row first, z from [0, w] to [-w, w]
+            self.line("gl_Position.y = -gl_Position.y;")
+            self.line("gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
+        self.depth -= 1
+        self.line("}")
+
+    def read(self, a: Access) -> str:
+        """An interface value converted to the HLSL type the entry point reads."""
+        t = a.type
+        if a.builtin == "gl_FragCoord":
+            # VPOS is the pixel's integer corner (D3D9); SV_Position its centre, w as D3D gives it
+            if a.semantic.startswith("VPOS"):
+                value, vt = "(gl_FragCoord.xy - vec2(0.5))", T.Vector(T.Kind.FLOAT, 2)
+            else:
+                value, vt = "vec4(gl_FragCoord.xyz, 1.0 / gl_FragCoord.w)", T.Vector(T.Kind.FLOAT, 4)
+            return self.fit(value, vt, t)
+        if a.builtin == "gl_FrontFacing":
+            if isinstance(t, T.Scalar) and t.kind is T.Kind.BOOL:
+                return "gl_FrontFacing"
+            return self.fit("(gl_FrontFacing ? 1.0 : -1.0)", T.FLOAT, t)
+        if a.builtin in ("gl_VertexID", "gl_InstanceID", "gl_PrimitiveID"):
+            return self.fit(a.builtin, T.INT, t)
+        if a.builtin == "unread-position":
+            return self.fit("vec4(0.0)", T.Vector(T.Kind.FLOAT, 4), t)
+        var = a.var
+        return self.fit(var.name, var.type, t)
+
+    def fit(self, value: str, src: T.Type, dst: T.Type) -> str:
+        """Reads the components dst has from a value of type src (4-component registers)."""
+        if src == dst:
+            return value
+        if isinstance(dst, T.Matrix):
+            raise Unsupported(f"matrix varyings ('{dst}') are not supported by the GLSL back end")
+        n = T.components(dst)
+        sw = "xyzw"[:n]
+        part = f"{value}.{sw}" if isinstance(src, T.Vector) and src.size > n else value
+        part_t = T.Vector(src.kind, n) if n > 1 else T.Scalar(src.kind)
+        if part_t == dst or (n == 1 and isinstance(dst, T.Scalar) and dst.kind == src.kind):
+            return part
+        return f"{self.type(dst)}({part})"
+
+    def write_output(self, a: Access, value: str) -> None:
+        t = a.type
+        if a.builtin == "gl_Position":
+            self.line(f"gl_Position = {self.pad(value, t, T.Vector(T.Kind.FLOAT, 4))};")
+        elif a.builtin == "gl_PointSize":
+            self.line(f"gl_PointSize = float({value});")
+        elif a.builtin == "gl_FragDepth":
+            self.line(f"gl_FragDepth = float({value});")
+        else:
+            self.line(f"{a.var.name} = {self.pad(value, t, a.var.type)};")
+            if self.p.stage == "ps" and a.var.location == 0 and self.p.alpha_test is not None:
+                func, ref = self.p.alpha_test
+                if func == "never":
+                    self.line("discard;")
+                elif func != "always":
+                    self.line(f"if (!({a.var.name}.a {func} {float_literal(ref)}))")
+                    self.line("    discard;")
+
+    def pad(self, value: str, src: T.Type, dst: T.Type) -> str:
+        """Widens a value into a 4-component register: missing components are 0, w is 1."""
+        if src == dst:
+            return value
+        if isinstance(src, T.Matrix):
+            raise Unsupported(f"matrix outputs ('{src}') are not supported by the GLSL back end")
+        n = T.components(src)
+        base = self.type(dst)
+        scalar = self.scalar(dst.kind)
+        zero, one = ("0.0", "1.0") if scalar == "float" else ("0", "1") if scalar == "int" else ("0u", "1u")
+        if n >= 4:
+            return value if self.type(src) == base else f"{base}({value})"
+        fill = [zero] * (3 - n) + [one]
+        if T.kind_of(src) != dst.kind:
+            value = f"{self.type(T.Vector(dst.kind, n)) if n > 1 else scalar}({value})"
+        return f"{base}({value}, {', '.join(fill)})"
+
+
+def _elem(t: T.Type) -> T.Type:
+    while isinstance(t, T.Array):
+        t = t.element
+    return t
+
+
+def _path(path: tuple) -> str:
+    return "".join(f"[{x}]" if isinstance(x, int) else f".{glsl_name(x)}" for x in path)

@@ -1,0 +1,128 @@
+"""Pass 4: an entry point's parameters and results as GLSL interface variables, by semantic.
+
+Vertex inputs become attributes named after their semantic (a_POSITION0, a_TEXCOORD0), so a
+runtime binds meshes by semantic.  Varyings between the stages are matched by semantic too and
+are four-component, as Direct3D's interpolator registers are; each side reads or writes the
+components its HLSL type has.  Fragment outputs COLORn / SV_Targetn get location n.
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import Diagnostics
+from ..semantic import ir, semantics
+from ..semantic import types as T
+from .program import Access, InterfaceVar
+
+_INTERP = {"nointerpolation": "flat", "noperspective": "noperspective", "centroid": "centroid",
+           "sample": "sample"}
+
+
+def _flatten(t: T.Type, semantic: str | None, path: tuple, modifiers, out: list) -> None:
+    if isinstance(t, T.Struct):
+        for f in t.fields:
+            _flatten(f.type, f.semantic, path + (f.name,), tuple(f.modifiers), out)
+    elif isinstance(t, T.Array):
+        base, first = semantics.split(semantic or "")
+        for k in range(t.size or 0):
+            _flatten(t.element, f"{base}{first + k}", path + (k,), modifiers, out)
+    else:
+        out.append((path, t, semantics.canonical(semantic or ""), modifiers))
+
+
+def _varying_type(t: T.Type) -> T.Type:
+    kind = T.kind_of(t) or T.Kind.FLOAT
+    if kind.is_int:
+        return T.Vector(T.Kind.UINT if kind in T.UNSIGNED_KINDS else T.Kind.INT, 4)
+    return T.Vector(T.Kind.FLOAT, 4)
+
+
+def _interp(t: T.Type, modifiers) -> str | None:
+    kind = T.kind_of(t)
+    if kind is not None and (kind.is_int or kind is T.Kind.BOOL):
+        return "flat"
+    return next((_INTERP[m] for m in modifiers if m in _INTERP), None)
+
+
+def vertex_interface(entry: ir.Function, diags: Diagnostics):
+    inputs: dict = {}
+    outputs: dict = {}
+    location = 0
+    varyings = iter(range(64))  # varying locations, in output order (the pixel shader reuses them)
+    for p in entry.decl.params:
+        parts: list = []
+        _flatten(p.type, p.semantic, (), p.modifiers, parts)
+        if p.direction in ("in", "inout"):
+            accs = []
+            for path, t, sem, mods in parts:
+                if sem.startswith("SV_VERTEXID") or sem.startswith("SV_INSTANCEID"):
+                    accs.append(Access(path, t, sem, builtin="gl_VertexID" if "VERTEX" in sem else "gl_InstanceID"))
+                    continue
+                var = InterfaceVar(f"a_{sem}", sem, t, location)
+                location += 1
+                accs.append(Access(path, t, sem, var))
+            inputs[p.uid] = accs
+        if p.direction in ("out", "inout"):
+            outputs[p.uid] = _vertex_outputs(parts, varyings)
+    if entry.decl.return_type != T.VOID:
+        parts = []
+        _flatten(entry.decl.return_type, entry.decl.return_semantic, (), (), parts)
+        outputs["return"] = _vertex_outputs(parts, varyings)
+    return inputs, outputs
+
+
+def _vertex_outputs(parts, varyings) -> list[Access]:
+    accs = []
+    for path, t, sem, mods in parts:
+        base = semantics.split(sem)[0]
+        if sem in ("POSITION0", "SV_POSITION0"):
+            accs.append(Access(path, t, sem, builtin="gl_Position"))
+        elif base == "PSIZE":
+            accs.append(Access(path, t, sem, builtin="gl_PointSize"))
+        else:
+            accs.append(Access(path, t, sem, InterfaceVar(f"v_{sem}", sem, _varying_type(t), next(varyings),
+                                                          _interp(t, mods))))
+    return accs
+
+
+def pixel_interface(entry: ir.Function, vs_outputs: dict, diags: Diagnostics):
+    """vs_outputs: the paired vertex shader's outputs (semantic -> InterfaceVar), for types."""
+    inputs: dict = {}
+    outputs: dict = {}
+    for p in entry.decl.params:
+        parts: list = []
+        _flatten(p.type, p.semantic, (), p.modifiers, parts)
+        if p.direction in ("in", "inout"):
+            accs = []
+            for path, t, sem, mods in parts:
+                base = semantics.split(sem)[0]
+                if base in ("VPOS", "SV_POSITION"):
+                    accs.append(Access(path, t, sem, builtin="gl_FragCoord"))
+                elif base in ("VFACE", "SV_ISFRONTFACE"):
+                    accs.append(Access(path, t, sem, builtin="gl_FrontFacing"))
+                elif base == "SV_PRIMITIVEID":
+                    accs.append(Access(path, t, sem, builtin="gl_PrimitiveID"))
+                elif base == "POSITION":
+                    accs.append(Access(path, t, sem, builtin="unread-position"))
+                else:
+                    var = vs_outputs.get(sem) or InterfaceVar(f"v_{sem}", sem, _varying_type(t), None, _interp(t, mods))
+                    accs.append(Access(path, t, sem, var))
+            inputs[p.uid] = accs
+        if p.direction in ("out", "inout"):
+            outputs[p.uid] = _pixel_outputs(parts)
+    if entry.decl.return_type != T.VOID:
+        parts = []
+        _flatten(entry.decl.return_type, entry.decl.return_semantic, (), (), parts)
+        outputs["return"] = _pixel_outputs(parts)
+    return inputs, outputs
+
+
+def _pixel_outputs(parts) -> list[Access]:
+    accs = []
+    for path, t, sem, mods in parts:
+        base, index = semantics.split(sem)
+        if base in ("DEPTH", "SV_DEPTH"):
+            accs.append(Access(path, t, sem, builtin="gl_FragDepth"))
+        else:
+            accs.append(Access(path, t, sem, InterfaceVar(f"o_COLOR{index}", f"COLOR{index}",
+                                                          T.Vector(T.Kind.FLOAT, 4), index)))
+    return accs

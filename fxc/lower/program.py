@@ -1,0 +1,68 @@
+"""What lowering produces for one shader stage of one pass: everything the emitter prints.
+
+The emitter reads only this (and the IR it points at): which functions to print in which order,
+which globals become uniforms, constants or private variables, which combined samplers exist,
+and the stage's interface variables, each tied to its HLSL semantic.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..semantic import ir
+from ..semantic import types as T
+
+
+@dataclass(frozen=True)
+class InterfaceVar:
+    """One GLSL interface variable: a vertex attribute, a varying or a fragment output."""
+
+    name: str              # the GLSL name (a_POSITION0, v_TEXCOORD0, o_COLOR0)
+    semantic: str          # canonical HLSL semantic (POSITION0, TEXCOORD0, COLOR0)
+    type: T.Type           # the GLSL-side type (varyings are 4-component, as D3D registers)
+    location: int | None = None
+    interpolation: str | None = None   # flat, noperspective, centroid, sample
+
+
+@dataclass(frozen=True)
+class Access:
+    """How an entry point's parameter or return component maps to the interface.
+
+    `path` walks struct fields and array elements from the parameter (or the return value);
+    `builtin` names a GLSL built-in (gl_Position, gl_FragCoord, ...) when there is one.
+    """
+
+    path: tuple                   # field names (str) and array indexes (int)
+    type: T.Type                  # the HLSL type at that path
+    semantic: str
+    var: InterfaceVar | None = None
+    builtin: str | None = None
+
+
+@dataclass(frozen=True)
+class SamplerBinding:
+    """A GLSL combined sampler: a DX9 sampler, or a DX10 (texture, SamplerState) pair."""
+
+    name: str                 # GLSL uniform name
+    glsl_type: str            # sampler2D, samplerCube, sampler2DShadow, ...
+    sampler: str | None       # the effect's sampler parameter (DX9 sampler or DX10 SamplerState)
+    texture: str | None       # the effect's texture parameter
+    binding: int = 0
+
+
+@dataclass
+class StageProgram:
+    stage: str                                   # vs | ps
+    profile: str
+    entry: ir.Function                           # specialised: uniform parameters bound
+    functions: list[ir.Function]                 # callees before callers, entry last
+    uniforms: list[ir.Variable]                  # effect parameters read by the stage
+    statics: list[ir.Global]                     # private globals (initialised in main)
+    consts: list[ir.Global]                      # constant globals
+    structs: list[T.Struct]                      # in dependency order
+    samplers: dict[tuple, SamplerBinding]        # (sampler uid, texture uid or None) -> binding
+    inputs: list[Access] = field(default_factory=list)    # per entry parameter component
+    outputs: list[Access] = field(default_factory=list)
+    alpha_test: tuple | None = None              # (compare op, reference in [0, 1]) for ps
+    inputs_by_param: dict = field(default_factory=dict)   # param uid -> [Access]
+    outputs_by_param: dict = field(default_factory=dict)  # param uid or "return" -> [Access]

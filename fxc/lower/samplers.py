@@ -1,0 +1,76 @@
+"""Pass 3: combined samplers for DX9 samplers and DX10 (texture, SamplerState) pairs.
+
+GLSL has no separate texture and sampler objects (in the dialects fxc emits), so every texture
+read goes through one combined sampler uniform.  The reflection says which texture parameter and
+which sampler states each one stands for.
+"""
+
+from __future__ import annotations
+
+from ..effect import Effect, Ref
+from ..semantic import ir
+from ..semantic import types as T
+from .program import SamplerBinding
+
+_DIM_OF_CALL = {"tex1D": "1D", "tex2D": "2D", "tex3D": "3D", "texCUBE": "Cube"}
+_SAMPLER_DIM = {1: "1D", 2: "2D", 3: "3D", "cube": "Cube"}
+_TEXTURE_DIM = {1: "1D", 2: "2D", 3: "3D", "cube": "Cube", "1darray": "1DArray", "2darray": "2DArray",
+                "cubearray": "CubeArray", "2dms": "2DMS", "2dmsarray": "2DMSArray", "buffer": "Buffer"}
+_PREFIX = {None: "", T.Kind.INT: "i", T.Kind.UINT: "u"}
+
+
+def _root_var(e: ir.Expr) -> ir.Variable | None:
+    while isinstance(e, ir.Index):
+        e = e.base
+    return e.var if isinstance(e, ir.VarRef) else None
+
+
+def _prefix(texture_type: T.Type | None) -> str:
+    if isinstance(texture_type, T.Texture) and texture_type.element is not None:
+        kind = T.kind_of(texture_type.element)
+        if kind is not None and kind.is_int:
+            return "u" if kind in T.UNSIGNED_KINDS else "i"
+    return ""
+
+
+def _texture_of_sampler(effect: Effect, name: str) -> str | None:
+    p = effect.parameter(name)
+    if p is None:
+        return None
+    for s in p.states:
+        if s.name == "Texture" and isinstance(s.value, Ref):
+            return s.value.name
+    return None
+
+
+def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_name) -> dict[tuple, SamplerBinding]:
+    out: dict[tuple, SamplerBinding] = {}
+    for fn in functions:
+        for n in ir.walk(fn.body):
+            if isinstance(n, ir.IntrinsicCall) and n.name.startswith("tex") and n.args:
+                var = _root_var(n.args[0])
+                if var is None or var.storage != "global":
+                    continue  # a sampler passed in as a parameter: bound where the caller names it
+                key = (var.uid, None)
+                if key in out:
+                    continue
+                st = var.type.element if isinstance(var.type, T.Array) else var.type
+                # a generic `sampler` takes its dimension from how it is read (tex2D, texCUBE, ...)
+                dim = _SAMPLER_DIM.get(st.dim) or next(
+                    (d for prefix, d in _DIM_OF_CALL.items() if n.name.startswith(prefix)), "2D")
+                tex = _texture_of_sampler(effect, var.name)
+                out[key] = SamplerBinding(var.name, f"sampler{dim}", var.name, tex, len(out))
+            elif isinstance(n, ir.MethodCall) and isinstance(n.obj.type, T.Texture):
+                tvar = _root_var(n.obj)
+                svar = _root_var(n.args[0]) if n.args and isinstance(n.args[0].type, T.Sampler) else None
+                if tvar is None:
+                    continue
+                key = (tvar.uid, svar.uid if svar else None)
+                if key in out:
+                    continue
+                dim = _TEXTURE_DIM.get(n.obj.type.dim, "2D")
+                shadow = "Shadow" if n.name.startswith("SampleCmp") else ""
+                name = f"{tvar.name}_{svar.name}" if svar else tvar.name
+                out[key] = SamplerBinding(name, f"{_prefix(n.obj.type)}sampler{dim}{shadow}",
+                                          svar.name if svar else None, tvar.name, len(out))
+    return out
