@@ -46,14 +46,14 @@ def _emit(diags, fmt: str) -> None:
 
 
 def cmd_check(args) -> int:
-    from .pipeline import check_file
+    from .pipeline import compile_file
 
     options = _options(args)
     status = EXIT_OK
     everything = []
     for path in args.files:
         try:
-            result = check_file(path, options)
+            result = compile_file(path, "glsl330", options)  # lowering finds errors too
         except OSError as e:
             sys.stderr.write(f"fxc: error: cannot read '{path}': {e.strerror or e}\n")
             status = max(status, EXIT_USAGE)
@@ -63,6 +63,96 @@ def cmd_check(args) -> int:
             status = max(status, EXIT_ERRORS)
     _emit(everything, args.diagnostics_format)
     return status
+
+
+def cmd_compile(args) -> int:
+    import json
+    import os
+
+    from .pipeline import compile_file
+
+    options = _options(args)
+    if args.entry or args.profile:
+        return _compile_plain(args, options)
+    try:
+        result = compile_file(args.file, args.target, options, args.technique, getattr(args, "pass"))
+    except OSError as e:
+        sys.stderr.write(f"fxc: error: cannot read '{args.file}': {e.strerror or e}\n")
+        return EXIT_USAGE
+    _emit(result.diags.items, args.diagnostics_format)
+    if not result.ok:
+        return EXIT_ERRORS
+    stem = os.path.splitext(os.path.basename(args.file))[0]
+    files, outputs = {}, []
+    for cp in result.passes:
+        names = {}
+        for stage in cp.sources:
+            ext = {"vs": "vert", "ps": "frag"}[stage]
+            if args.target == "spirv":
+                names[stage] = f"{stem}.{cp.technique}.{cp.name}.{ext}.spv"
+                outputs.append((names[stage], cp.spirv[stage]))
+            else:
+                names[stage] = f"{stem}.{cp.technique}.{cp.name}.{ext}"
+                outputs.append((names[stage], cp.sources[stage]))
+        files[(cp.technique, cp.name)] = names
+    reflection = json.dumps(result.reflection(files), indent=2)
+    if args.output == "-":
+        for name, data in outputs:
+            if isinstance(data, bytes):
+                sys.stderr.write("fxc: error: SPIR-V is binary; write it to a directory with -o DIR\n")
+                return EXIT_USAGE
+            sys.stdout.write(f"// ---- {name}\n{data}")
+        sys.stdout.write(f"// ---- {stem}.json\n{reflection}\n")
+        return EXIT_OK
+    try:
+        os.makedirs(args.output, exist_ok=True)
+        for name, data in outputs + [(f"{stem}.json", reflection + "\n")]:
+            mode = "wb" if isinstance(data, bytes) else "w"
+            with open(os.path.join(args.output, name), mode) as fh:
+                fh.write(data)
+    except OSError as e:
+        sys.stderr.write(f"fxc: error: cannot write to '{args.output}': {e.strerror or e}\n")
+        return EXIT_USAGE
+    return EXIT_OK
+
+
+def _compile_plain(args, options) -> int:
+    """`fxc compile x.hlsl -E main -T ps_3_0`: one entry point, as HLSL users expect."""
+    import os
+
+    if not (args.entry and args.profile):
+        sys.stderr.write("fxc: error: plain-shader mode needs both -E ENTRY and -T PROFILE\n")
+        return EXIT_USAGE
+    stage = args.profile[:2].lower()
+    if stage not in ("vs", "ps"):
+        sys.stderr.write(f"fxc: error: '{args.profile}' is not a vertex or pixel shader profile\n")
+        return EXIT_USAGE
+    try:
+        with open(args.file, "rb") as fh:
+            from .source import decode
+            text = decode(fh.read())
+    except OSError as e:
+        sys.stderr.write(f"fxc: error: cannot read '{args.file}': {e.strerror or e}\n")
+        return EXIT_USAGE
+    state = "VertexShader" if stage == "vs" else "PixelShader"
+    wrapper = f"\ntechnique fxc_plain {{ pass main {{ {state} = compile {args.profile} {args.entry}(); }} }}\n"
+    from .pipeline import Options, compile_source
+    inc = list(options.include_dirs) + [os.path.dirname(os.path.abspath(args.file))]
+    result = compile_source(text + wrapper, args.file, args.target, Options(options.defines, inc, single_stage=True))
+    _emit(result.diags.items, args.diagnostics_format)
+    if result.diags.has_errors or not result.passes:
+        return EXIT_ERRORS
+    src = result.passes[0].sources.get(stage)
+    if src is None:
+        return EXIT_ERRORS
+    if args.output == "-":
+        sys.stdout.write(src)
+    else:
+        stem = os.path.splitext(os.path.basename(args.file))[0]
+        os.makedirs(args.output, exist_ok=True)
+        with open(os.path.join(args.output, f"{stem}.{'vert' if stage == 'vs' else 'frag'}"), "w") as fh:
+            fh.write(src)
+    return EXIT_OK
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -75,6 +165,17 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("files", nargs="+", metavar="FILE")
     _add_frontend_options(check)
     check.set_defaults(run=cmd_check)
+    comp = sub.add_parser("compile", help="compile an effect's passes to GLSL or SPIR-V, with reflection JSON")
+    comp.add_argument("file", metavar="FILE")
+    comp.add_argument("-t", "--target", choices=("glsl330", "es300", "glsl450", "spirv"), default="glsl330")
+    comp.add_argument("--technique", metavar="T", help="only this technique")
+    comp.add_argument("--pass", metavar="P", help="only passes of this name")
+    comp.add_argument("-o", "--output", default=".", metavar="DIR|-",
+                      help="output directory (default: the current one), or - for standard output")
+    comp.add_argument("-E", dest="entry", metavar="ENTRY", help="plain-shader mode: the entry point")
+    comp.add_argument("-T", dest="profile", metavar="PROFILE", help="plain-shader mode: vs_3_0, ps_3_0, ...")
+    _add_frontend_options(comp)
+    comp.set_defaults(run=cmd_compile)
     return p
 
 

@@ -54,7 +54,8 @@ class Diagnostics:
 
     def add(self, diag: Diagnostic) -> Diagnostic:
         self.items.append(diag)
-        if diag.severity is Severity.ERROR and self.error_count > self.max_errors:
+        if (diag.severity is Severity.ERROR and diag.code != "too-many-errors"
+                and self.error_count > self.max_errors):
             raise FatalError(f"too many errors (more than {self.max_errors})")
         return diag
 

@@ -66,6 +66,11 @@ class StageWriter(Emitter):
         out = []
         p = self.p
         numeric = [g for g in p.uniforms if not isinstance(_elem(g.type), (T.Texture, T.Sampler, T.Object))]
+        if self.d.uniform_block:
+            numeric = [g for g in p.pass_uniforms or p.uniforms
+                       if not isinstance(_elem(g.type), (T.Texture, T.Sampler, T.Object))]
+            for g in numeric:
+                self.names.setdefault(g.uid, glsl_name(g.name))
         if self.d.uniform_block and numeric:
             out.append("layout(std140, set = 0, binding = 0) uniform fxc_Parameters")
             out.append("{")

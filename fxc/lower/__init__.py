@@ -6,10 +6,13 @@ The passes, in order:
     3. samplers    combined samplers for DX9 samplers and DX10 texture/sampler pairs
     4. interface   parameters and results as attributes, varyings and outputs, by semantic
     5. states      pass states the shader must implement itself (AlphaTestEnable as a discard)
+    6. layout      one uniform list and sampler numbering shared by the pass's stages
 The GLSL emitter prints a StageProgram; nothing downstream looks at the checker.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 from ..diagnostics import Diagnostics
 from ..effect import Effect, Pass, Technique
@@ -70,4 +73,18 @@ def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass,
     ps = p.shader("ps")
     if ps is not None:
         programs["ps"] = lower_stage(module, effect, ps, diags, vs_outputs, p)
+    _share_layout(module, programs)
     return programs
+
+
+def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:
+    """Pass 6: one uniform list and one set of sampler bindings for the whole pass, so that
+    stages linked together (or bound to one Vulkan descriptor set) agree on them."""
+    used = {v.uid for prog in programs.values() for v in prog.uniforms}
+    shared = [g.var for g in module.globals if g.var.uid in used]
+    keys: list = []
+    for prog in programs.values():
+        keys += [k for k in prog.samplers if k not in keys]
+    for prog in programs.values():
+        prog.pass_uniforms = shared
+        prog.samplers = {k: replace(b, binding=keys.index(k)) for k, b in prog.samplers.items()}

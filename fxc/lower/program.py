@@ -61,8 +61,7 @@ class StageProgram:
     consts: list[ir.Global]                      # constant globals
     structs: list[T.Struct]                      # in dependency order
     samplers: dict[tuple, SamplerBinding]        # (sampler uid, texture uid or None) -> binding
-    inputs: list[Access] = field(default_factory=list)    # per entry parameter component
-    outputs: list[Access] = field(default_factory=list)
     alpha_test: tuple | None = None              # (compare op, reference in [0, 1]) for ps
     inputs_by_param: dict = field(default_factory=dict)   # param uid -> [Access]
     outputs_by_param: dict = field(default_factory=dict)  # param uid or "return" -> [Access]
+    pass_uniforms: list[ir.Variable] = field(default_factory=list)  # every stage's, for one block

@@ -312,7 +312,8 @@ class Checker:
                        Note("the previous definition is here", prev.span))
             return
         init, value = None, None
-        if dec.init is not None and not isinstance(dec.init, (A.SamplerStateBlock, A.Compile, A.AsmBlock)):
+        if dec.init is not None and not isinstance(dec.init, (A.SamplerStateBlock, A.Compile, A.AsmBlock)) \
+                and not _shader_init(dec.init):
             init = self.initializer(dec.init, t)
             if init is not None:
                 try:
@@ -785,13 +786,13 @@ class Checker:
             return None
         return ir.VarRef(sym.type, sym, span=e.span)
 
-    def did_you_mean(self, name: str, functions: bool = False) -> str:
+    def did_you_mean(self, name: str, functions: bool = False, with_intrinsics: bool = True) -> str:
         """`; did you mean 'x'?` naming the closest visible name (functions and intrinsics too)."""
         names, s = set(), self.scope
         while s is not None:
             names.update(k for k, v in s.values.items() if isinstance(v, FunctionGroup) == functions)
             s = s.parent
-        if functions:
+        if functions and with_intrinsics:
             names.update(intrinsics.TABLE)
         return _suggest(name, sorted(names))
 
@@ -1150,6 +1151,9 @@ class Checker:
             else:
                 viable.append((decl, tuple(ranks)))
         arg_list = ", ".join(str(a.type) for a in args)
+        if not viable and len(group.decls) == 1:
+            self.no_match_single(group, group.decls[0], args, e)
+            return None
         if not viable:
             self.error("no-overload", f"no overload of '{group.name}' takes ({arg_list})", e.span,
                        *[Note(f"candidate: {d.signature()}", d.span) for d in group.decls])
@@ -1178,6 +1182,27 @@ class Checker:
             self.calls.setdefault(self.fn.decl.uid, []).append((decl, e.span))
         return ir.Call(decl.return_type, decl, tuple(conv), span=e.span)
 
+    def no_match_single(self, group: FunctionGroup, decl: ir.FunctionDecl, args: list[ir.Expr], e: A.Call) -> None:
+        """A call of a function that is not overloaded: say which argument does not fit."""
+        declared = Note(f"'{decl.signature()}' is declared here", decl.span)
+        defaults = group.defaults.get(decl.uid, ())
+        n_required = sum(1 for d in defaults if d is None)
+        if not n_required <= len(args) <= len(decl.params):
+            n = n_required if len(args) < n_required else len(decl.params)
+            counted = f"{n} argument{'s' if n != 1 else ''}" if n_required == len(decl.params) else \
+                f"{'at least' if len(args) < n_required else 'at most'} {n} argument{'s' if n != 1 else ''}"
+            self.error("no-overload", f"'{group.name}' takes {counted}, not {len(args)}", e.span, declared)
+            return
+        for k, (a, p, src) in enumerate(zip(args, decl.params, e.args)):
+            if T.conversion_rank(a.type, p.type) is None:
+                self.error("bad-conversion", f"argument {k + 1} of '{group.name}': cannot implicitly convert from "
+                           f"'{a.type}' to '{p.type}'", src.span, declared)
+                return
+            if p.direction != "in" and T.conversion_rank(p.type, a.type) is None:
+                self.error("bad-conversion", f"argument {k + 1} of '{group.name}': the '{p.direction}' parameter's "
+                           f"'{p.type}' cannot be stored back into '{a.type}'", src.span, declared)
+                return
+
     def expr_InitList(self, e: A.InitList):
         self.error("bad-expression", "a braced list can only initialise a variable", e.span)
         return None
@@ -1201,6 +1226,17 @@ def _split_numeric(name: str):
                 return kind, int(rest[0]), int(rest[2])
             return None, None, None
     return None, None, None
+
+
+def _shader_init(e) -> bool:
+    """`compile vs_3_0 VS()`, `CompileShader(vs_4_0, VS())` or a braced list of them (a shader
+    array): shader variables' initialisers, resolved by the effect builder when a pass uses them."""
+    if isinstance(e, A.InitList):
+        return bool(e.items) and all(_shader_init(x) for x in e.items)
+    if isinstance(e, A.Call) and isinstance(e.callee, A.Name):
+        name = e.callee.id.lower()
+        return name == "compileshader" or name.startswith("constructgswithso")
+    return isinstance(e, A.Compile)
 
 
 def _semantic(bindings) -> str | None:
@@ -1238,18 +1274,25 @@ def _vector_swizzle(name: str, size: int):
 
 def _matrix_swizzle(name: str, rows: int, cols: int):
     import re
-    zero = re.fullmatch(r"(?:_m[0-3][0-3]){1,4}", name)
-    one = re.fullmatch(r"(?:_[1-4][1-4]){1,4}", name)
-    if zero:
-        elems = tuple((int(name[i + 2]), int(name[i + 3])) for i in range(0, len(name), 4))
-    elif one:
-        elems = tuple((int(name[i + 1]) - 1, int(name[i + 2]) - 1) for i in range(0, len(name), 3))
-    else:
+    zero = re.fullmatch(r"(?:_m\d\d)+", name)
+    one = re.fullmatch(r"(?:_\d\d)+", name)
+    if not (zero or one):
+        if re.fullmatch(r"(?:_m?\d\d)+", name):
+            return "do not mix zero-based (_m00) and one-based (_11) elements"
         return "use _m00 (zero-based) or _11 (one-based) elements, up to four"
-    for r, c in elems:
-        if r >= rows or c >= cols:
-            return f"element ({r}, {c}) is outside a {rows}x{cols} matrix"
-    return elems
+    width = 4 if zero else 3
+    parts = [name[i:i + width] for i in range(0, len(name), width)]
+    if len(parts) > 4:
+        return "a swizzle has 1 to 4 elements"
+    elems = []
+    for part in parts:
+        r, c = int(part[-2]), int(part[-1])
+        if one:
+            r, c = r - 1, c - 1
+        if not (0 <= r < rows and 0 <= c < cols):
+            return f"element '{part}' is outside a {rows}x{cols} matrix"
+        elems.append((r, c))
+    return tuple(elems)
 
 
 def _suggest(name: str, names) -> str:

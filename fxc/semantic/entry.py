@@ -18,9 +18,9 @@ from . import types as T
 
 STAGE_NAMES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "ds": "domain",
                "cs": "compute", "tx": "texture fill"}
-_ALTERNATIVES = {"tex1D": "tex1Dlod", "tex2D": "tex2Dlod", "tex3D": "tex3Dlod", "texCUBE": "texCUBElod",
-                 "tex2Dbias": "tex2Dlod", "tex2Dproj": "tex2Dlod", "Sample": "SampleLevel",
-                 "SampleBias": "SampleLevel", "SampleCmp": "SampleCmpLevelZero"}
+_ALTERNATIVES = {f"{family}{variant}": f"{family}lod" for family in ("tex1D", "tex2D", "tex3D", "texCUBE")
+                 for variant in ("", "bias", "grad", "proj")} | {
+                 "Sample": "SampleLevel", "SampleBias": "SampleLevel", "SampleCmp": "SampleCmpLevelZero"}
 
 
 @dataclass(frozen=True)
@@ -29,6 +29,25 @@ class Varying:
     type: T.Type
     name: str          # the parameter or member it comes from, for messages
     span: Span | None
+
+
+_PRIMITIVES = {"point", "line", "triangle", "lineadj", "triangleadj"}   # geometry shader inputs
+_OUTPUT_STREAMS = {"PointStream", "LineStream", "TriangleStream"}
+
+
+def _what(name: str) -> str:
+    """How a message names a varying: 'uv', 'i.uv', the return value, 'n' of the return value."""
+    ret = "the return value"
+    if name == ret:
+        return ret
+    if name.startswith(ret + "."):
+        return f"'{name[len(ret) + 1:]}' of the return value"
+    return f"'{name}'"
+
+
+def _start(node) -> int:
+    span = getattr(node, "span", None)
+    return span.start if span is not None else -1
 
 
 def _profile_model(profile: str) -> float:
@@ -57,13 +76,14 @@ class EntryChecker:
             ins, outs = self.signature(decl, binding.stage, sm)
             self.stage_rules(decl, binding.stage, sm, binding.profile, where)
             sigs[binding.stage] = (ins, outs, decl, sm)
-        if "vs" in sigs:
+        if "vs" in sigs and "gs" not in sigs:  # with a geometry shader, the GS emits the position
             ins, outs, decl, _ = sigs["vs"]
             if not any(semantics.writes_position(v.semantic) for v in outs):
                 self.error("no-position", f"vertex shader '{decl.name}' does not write a position: give an output "
                            "the POSITION (or SV_Position) semantic", decl.span, Note(f"used by {where}"))
-        if "vs" in sigs and "ps" in sigs:
-            _, vs_outs, vs_decl, _ = sigs["vs"]
+        producer = "gs" if "gs" in sigs else "vs"  # the stage whose outputs the pixel shader reads
+        if producer in sigs and "ps" in sigs:
+            _, vs_outs, vs_decl, _ = sigs[producer]
             ps_ins, _, ps_decl, ps_sm = sigs["ps"]
             written = {semantics.canonical(v.semantic) for v in vs_outs}
             for v in ps_ins:
@@ -72,7 +92,7 @@ class EntryChecker:
                     continue
                 if semantics.canonical(v.semantic) not in written:
                     self.error("unmatched-varying", f"pixel shader input '{v.name}' ({v.semantic}) is not written by "
-                               f"vertex shader '{vs_decl.name}'", v.span,
+                               f"{STAGE_NAMES[producer]} shader '{vs_decl.name}'", v.span,
                                Note(f"'{vs_decl.name}' writes: {', '.join(sorted(written)) or 'nothing'}", vs_decl.span),
                                Note(f"in {where}"))
 
@@ -89,7 +109,15 @@ class EntryChecker:
                 self.error("entry-param", f"parameter '{p.name}' of entry point '{decl.name}' is a '{p.type}': "
                            "mark it 'uniform' and bind it in 'compile'", p.span)
                 continue
-            found = self.flatten(p.type, p.semantic, p.name, p.span, decl)
+            t = p.type
+            if isinstance(t, T.Object) and t.kind in T.STREAM_KINDS:
+                # a geometry shader's output stream (or a patch): its vertices carry the semantics
+                found = self.flatten(t.element, None, p.name, p.span, decl)
+                (outs if t.kind in _OUTPUT_STREAMS else ins).extend(found)
+                continue
+            if isinstance(t, T.Array) and _PRIMITIVES & set(p.modifiers):
+                t = t.element  # `triangle V v[3]`: the array holds the primitive's vertices
+            found = self.flatten(t, p.semantic, p.name, p.span, decl)
             if p.direction in ("in", "inout"):
                 ins += found
             if p.direction in ("out", "inout"):
@@ -109,7 +137,7 @@ class EntryChecker:
                 out += self.flatten(f.type, f.semantic, f"{name}.{f.name}", span, decl)
             return out
         if semantic is None:
-            self.error("missing-semantic", f"{name if name.startswith('the') else repr(name)} of entry point "
+            self.error("missing-semantic", f"{_what(name)} of entry point "
                        f"'{decl.name}' needs a semantic (for example : TEXCOORD0)", span)
             return []
         if isinstance(t, T.Array):
@@ -122,7 +150,7 @@ class EntryChecker:
             return
         problem = semantics.allowed(v.semantic, use, sm)
         if problem:
-            self.error("bad-semantic", f"semantic '{v.semantic}' of {v.name if v.name.startswith('the') else repr(v.name)}"
+            self.error("bad-semantic", f"semantic '{v.semantic}' of {_what(v.name)}"
                        f" {problem} ({STAGE_NAMES[stage]} shader '{decl.name}', shader model {sm:g})", v.span)
 
     # ------------------------------------------------------------------ stage rules
@@ -144,7 +172,7 @@ class EntryChecker:
             body = self.bodies.get(uid)
             if body is None:
                 continue
-            for node in ir.walk(body):
+            for node in sorted(ir.walk(body), key=_start):  # report in source order
                 if isinstance(node, (ir.IntrinsicCall, ir.MethodCall)):
                     row = node.resolved.intrinsic
                     if row.stages is not None and stage not in row.stages:

@@ -439,7 +439,7 @@ def _try_signature(row: Intrinsic, sig: Signature, args: list[Type],
     for p, a in zip(sig.params, args):
         pt = _derived(p.type, bound, extra)
         if pt is None:
-            return f"has no '{p.name}' argument for this object"
+            return f"this object takes no '{p.name}' argument"
         rank = T.conversion_rank(a, pt)
         if rank is None:
             return f"cannot convert argument '{p.name}' from '{a}' to '{pt}'"

@@ -42,8 +42,9 @@ def profile_model(profile: str) -> float | None:
 
 
 class EffectBuilder:
-    def __init__(self, checker: Checker, module: ir.Module, path: str):
+    def __init__(self, checker: Checker, module: ir.Module, path: str, single_stage: bool = False):
         self.c = checker
+        self.single_stage = single_stage
         self.module = module
         self.path = path
         self.entries = EntryChecker(checker, module)
@@ -248,7 +249,7 @@ class EffectBuilder:
             if x is not None:
                 assigned.append(x)
         where = f"pass '{name}' of technique '{tech_name}'"
-        if {"vs-failed", "ps-failed"} & nulls:
+        if {"vs-failed", "ps-failed"} & nulls or self.single_stage:
             pass
         elif "vs" not in shaders and "cs" not in shaders:
             self.error("unsupported", f"{where} has no vertex shader: fixed-function vertex processing is not "
@@ -365,6 +366,8 @@ class EffectBuilder:
             init = init.items[k]
         if isinstance(init, A.Compile):
             return self.compile(stage, init.profile, init.entry, init.args, e.span)
+        if isinstance(init, A.Call):  # CompileShader(vs_4_0, VS()), ConstructGSWithSO(...)
+            return self.shader_value(stage, init)
         if isinstance(init, A.AsmBlock):
             self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", init.span)
             return _FAILED
@@ -383,7 +386,8 @@ class EffectBuilder:
             return _FAILED
         group = self.c.globals.lookup(entry)
         if not isinstance(group, FunctionGroup):
-            self.error("undeclared", f"undeclared entry point '{entry}'{self.c.did_you_mean(entry, functions=True)}", span)
+            hint = self.c.did_you_mean(entry, functions=True, with_intrinsics=False)  # entry points are user functions
+            self.error("undeclared", f"undeclared entry point '{entry}'{hint}", span)
             return _FAILED
         bound_args = []
         for a in args:

@@ -1,0 +1,176 @@
+"""The reflection document: what an engine needs to run the compiled shaders without HLSL.
+
+Its schema is documented in docs/reflection.md; keep the two in step.
+"""
+
+from __future__ import annotations
+
+from ..effect import Effect, Ref, ScriptCommand, StateAssignment
+from ..semantic import types as T
+from ..lower.program import StageProgram
+from .names import glsl_name
+
+STAGE_NAMES = {"vs": "vertex", "ps": "pixel"}
+SCHEMA_VERSION = 1
+
+
+def value_json(v):
+    if isinstance(v, Ref):
+        return {"ref": v.name} if v.index is None else {"ref": v.name, "index": v.index}
+    if isinstance(v, tuple):
+        return [value_json(x) for x in v]
+    if isinstance(v, float) and v != v:
+        return "nan"
+    if isinstance(v, float) and v in (float("inf"), float("-inf")):
+        return "inf" if v > 0 else "-inf"
+    return v
+
+
+def script_json(script: tuple[ScriptCommand, ...] | None):
+    if script is None:
+        return None
+    return [{"command": c.command, "index": c.index, "value": c.value} for c in script]
+
+
+def state_json(s: StateAssignment) -> dict:
+    return {"name": s.name, "index": s.index, "value": value_json(s.value), "text": s.text}
+
+
+def annotations_json(annos) -> dict:
+    return {a.name: {"type": a.type, "value": value_json(a.value)} for a in annos}
+
+
+def _base(t: T.Type) -> tuple[T.Type, int | None]:
+    size = None
+    if isinstance(t, T.Array):
+        size, t = t.size, t.element
+    return t, size
+
+
+def std140(t: T.Type) -> tuple[int, int]:
+    """(size, alignment) of a type in a std140 uniform block, as GLSL lays it out."""
+    if isinstance(t, T.Scalar) or (isinstance(t, T.Vector) and t.size == 1):
+        n = 8 if t.kind is T.Kind.DOUBLE else 4
+        return n, n
+    if isinstance(t, T.Vector):
+        n = 8 if t.kind is T.Kind.DOUBLE else 4
+        align = n * (2 if t.size == 2 else 4)
+        return n * t.size, align
+    if isinstance(t, T.Matrix):  # GLSL matRxC: R columns of C components, each a vec4-aligned array element
+        col, _ = std140(T.Vector(t.kind, t.cols))
+        stride = max(16, -(-col // 16) * 16)
+        return stride * t.rows, stride
+    if isinstance(t, T.Array):
+        size, align = std140(t.element)
+        stride = -(-max(size, 16) // max(align, 16)) * max(align, 16)
+        return stride * (t.size or 0), max(align, 16)
+    if isinstance(t, T.Struct):
+        offset, align = 0, 16
+        for f in t.fields:
+            size, a = std140(f.type)
+            offset = -(-offset // a) * a + size
+            align = max(align, a)
+        return -(-offset // 16) * 16, align
+    return 0, 4
+
+
+def block_offsets(uniforms) -> dict[int, int]:
+    """std140 offsets of the pass's uniform block members, by variable uid."""
+    out, offset = {}, 0
+    for v in uniforms:
+        size, align = std140(v.type)
+        offset = -(-offset // align) * align
+        out[v.uid] = offset
+        offset += size
+    return out
+
+
+def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, files: dict[str, str]) -> dict:
+    from .glsl import Emitter
+    from .dialects import DIALECTS
+
+    dialect = DIALECTS["glsl450" if target == "spirv" else target]
+    types = Emitter(next(iter(programs.values())), dialect, None)
+    vulkan = target in ("glsl450", "spirv")
+    uniforms: dict[int, dict] = {}
+    offsets = {}
+    for stage, prog in programs.items():
+        if vulkan and not offsets:
+            offsets = block_offsets([v for v in prog.pass_uniforms
+                                     if not isinstance(_base(v.type)[0], (T.Texture, T.Sampler, T.Object))])
+        for v in prog.uniforms:
+            base, size = _base(v.type)
+            if isinstance(base, (T.Texture, T.Sampler, T.Object)):
+                continue
+            entry = uniforms.get(v.uid)
+            if entry is None:
+                param = effect.parameter(v.name)
+                entry = {"parameter": v.name, "glsl": glsl_name(v.name), "type": str(base),
+                         "glsl_type": types.type(base), "array_size": size,
+                         "semantic": param.semantic if param else None,
+                         "annotations": annotations_json(param.annotations) if param else {},
+                         "default": value_json(param.value) if param else None,
+                         "row_major": v.row_major, "stages": []}
+                if vulkan:
+                    entry.update({"set": 0, "binding": 0, "offset": offsets.get(v.uid)})
+                uniforms[v.uid] = entry
+            entry["stages"].append(STAGE_NAMES[stage])
+    samplers: dict[str, dict] = {}
+    for stage, prog in programs.items():
+        for b in prog.samplers.values():
+            entry = samplers.get(b.name)
+            if entry is None:
+                sampler_param = effect.parameter(b.sampler) if b.sampler else None
+                entry = {"glsl": glsl_name(b.name), "glsl_type": b.glsl_type, "sampler": b.sampler,
+                         "texture": b.texture,
+                         "states": [state_json(s) for s in sampler_param.states] if sampler_param else [],
+                         "stages": []}
+                if vulkan:
+                    entry.update({"set": 0, "binding": b.binding + 1})
+                else:
+                    entry["unit"] = b.binding
+                samplers[b.name] = entry
+            entry["stages"].append(STAGE_NAMES[stage])
+    inputs = []
+    vs = programs.get("vs")
+    if vs is not None:
+        for accs in vs.inputs_by_param.values():
+            for a in accs:
+                if a.var is not None:
+                    inputs.append({"attribute": a.var.name, "semantic": a.semantic, "location": a.var.location,
+                                   "type": str(a.type), "glsl_type": types.type(a.type)})
+    outputs = []
+    ps = programs.get("ps")
+    if ps is not None:
+        for accs in ps.outputs_by_param.values():
+            for a in accs:
+                outputs.append({"semantic": a.semantic, "glsl": a.var.name if a.var else a.builtin,
+                                "location": a.var.location if a.var else None})
+    return {"stages": {STAGE_NAMES[s]: {"file": files.get(s), "entry": p.entry.decl.name, "profile": p.profile}
+                       for s, p in programs.items()},
+            "vertex_inputs": inputs, "outputs": outputs,
+            "uniforms": list(uniforms.values()), "samplers": list(samplers.values())}
+
+
+def effect_json(effect: Effect, target: str, passes: list) -> dict:
+    """passes: (technique, pass, programs, files) for every compiled pass."""
+    techniques = []
+    for t in effect.techniques:
+        tp = []
+        for p in t.passes:
+            found = next((x for x in passes if x[0] is t and x[1] is p), None)
+            item = {"name": p.name, "annotations": annotations_json(p.annotations), "script": script_json(p.script),
+                    "states": [state_json(s) for s in p.states]}
+            if found is not None:
+                item.update(pass_json(effect, found[2], target, found[3]))
+            tp.append(item)
+        techniques.append({"name": t.name, "annotations": annotations_json(t.annotations),
+                           "script": script_json(t.script), "passes": tp})
+    return {
+        "schema": SCHEMA_VERSION, "effect": effect.path, "target": target,
+        "script": script_json(effect.script),
+        "parameters": [{"name": p.name, "type": str(p.type), "semantic": p.semantic,
+                        "annotations": annotations_json(p.annotations), "default": value_json(p.value),
+                        "states": [state_json(s) for s in p.states]} for p in effect.parameters],
+        "techniques": techniques,
+    }

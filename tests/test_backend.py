@@ -1,0 +1,116 @@
+"""Every shader fxc emits is valid for its target: glslangValidator for each dialect, the GL
+driver for glsl330, spirv-val for SPIR-V; and the CLI writes what it promises."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from fxc.backend import spirv
+from fxc.cli import main
+from fxc.diagnostics import render_all
+from fxc.pipeline import compile_file
+
+ROOT = Path(__file__).resolve().parents[1]
+EFFECTS = sorted((ROOT / "effects").glob("*.fx"))
+DIALECTS = ("glsl330", "es300", "glsl450")
+
+
+@pytest.mark.parametrize("target", DIALECTS)
+@pytest.mark.parametrize("path", EFFECTS, ids=[p.stem for p in EFFECTS])
+def test_every_demo_shader_passes_glslang(path, target):
+    r = compile_file(str(path), target)
+    assert r.ok, render_all(r.diags)
+    assert r.passes
+    for cp in r.passes:
+        assert set(cp.sources) == {"vs", "ps"}
+        for stage, src in cp.sources.items():
+            ok, log = spirv.check_glsl(src, stage)
+            assert ok, f"{cp.technique}.{cp.name}.{stage}:\n{log}\n{src}"
+
+
+@pytest.mark.parametrize("path", EFFECTS, ids=[p.stem for p in EFFECTS])
+def test_every_demo_pass_links_on_the_gl_driver(path):
+    from gpu import link
+
+    r = compile_file(str(path), "glsl330")
+    assert r.ok, render_all(r.diags)
+    for cp in r.passes:
+        prog = link(cp.sources["vs"], cp.sources["ps"])
+        prog.release()
+
+
+@pytest.mark.parametrize("path", EFFECTS[:6], ids=[p.stem for p in EFFECTS[:6]])
+def test_spirv_modules_pass_spirv_val(path):
+    r = compile_file(str(path), "spirv")
+    assert r.ok, render_all(r.diags)
+    for cp in r.passes:
+        for stage, module in cp.spirv.items():
+            assert module[:4] == b"\x03\x02\x23\x07"  # the SPIR-V magic number, little-endian
+            ok, log = spirv.validate(module)
+            assert ok, log
+
+
+def test_compile_cli_writes_stages_and_reflection(tmp_path):
+    effect = ROOT / "effects" / "per_pixel_lighting.fx"
+    assert main(["compile", str(effect), "-o", str(tmp_path)]) == 0
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert "per_pixel_lighting.PerPixelPhong.p0.vert" in names
+    assert "per_pixel_lighting.PerPixelPhong.p0.frag" in names
+    doc = json.loads((tmp_path / "per_pixel_lighting.json").read_text())
+    tech = next(t for t in doc["techniques"] if t["name"] == "PerPixelPhong")
+    p0 = tech["passes"][0]
+    assert p0["stages"]["vertex"] == {"file": "per_pixel_lighting.PerPixelPhong.p0.vert",
+                                      "entry": "PerPixelVS", "profile": "vs_3_0"}
+    assert {"attribute": "a_POSITION0", "semantic": "POSITION0", "location": 0, "type": "float4",
+            "glsl_type": "vec4"} in p0["vertex_inputs"]
+    wvp = next(u for u in p0["uniforms"] if u["parameter"] == "WorldViewProj")
+    assert (wvp["semantic"], wvp["glsl_type"], wvp["stages"]) == ("WorldViewProjection", "mat4", ["vertex"])
+    shininess = next(u for u in p0["uniforms"] if u["parameter"] == "Shininess")
+    assert shininess["default"] == 32.0 and shininess["annotations"]["UIMax"]["value"] == 256.0
+    assert p0["outputs"] == [{"semantic": "COLOR0", "glsl": "o_COLOR0", "location": 0}]
+
+
+def test_compile_cli_selects_technique_and_pass(tmp_path, capsys):
+    effect = ROOT / "effects" / "per_pixel_lighting.fx"
+    assert main(["compile", str(effect), "--technique", "PerVertexPhong", "-o", "-"]) == 0
+    out = capsys.readouterr().out
+    assert "// ---- per_pixel_lighting.PerVertexPhong.p0.vert" in out
+    assert "PerPixelPhong.p0" not in out
+    assert main(["compile", str(effect), "--technique", "Nope", "-o", "-"]) == 1
+    assert "no technique 'Nope'" in capsys.readouterr().err
+
+
+def test_glsl450_reflection_has_bindings_and_std140_offsets(tmp_path):
+    effect = ROOT / "effects" / "single_texture.fx"
+    assert main(["compile", str(effect), "-t", "glsl450", "-o", str(tmp_path)]) == 0
+    doc = json.loads((tmp_path / "single_texture.json").read_text())
+    p = doc["techniques"][0]["passes"][0]
+    offsets = [u["offset"] for u in p["uniforms"]]
+    assert offsets == sorted(offsets) and all(o % 4 == 0 for o in offsets)
+    assert all(u["set"] == 0 and u["binding"] == 0 for u in p["uniforms"])
+    assert p["samplers"] and all(s["binding"] >= 1 for s in p["samplers"])
+    assert p["samplers"][0]["texture"] is not None
+
+
+def test_spirv_cli_writes_valid_modules(tmp_path):
+    effect = ROOT / "effects" / "procedural_square.fx"
+    assert main(["compile", str(effect), "-t", "spirv", "-o", str(tmp_path)]) == 0
+    modules = sorted(tmp_path.glob("*.spv"))
+    assert modules
+    for m in modules:
+        ok, log = spirv.validate(m.read_bytes())
+        assert ok, log
+
+
+def test_plain_shader_mode(tmp_path, capsys):
+    src = tmp_path / "blur.hlsl"
+    src.write_text("sampler2D s;\nfloat4 main(float2 uv : TEXCOORD0) : COLOR { return tex2D(s, uv) * 0.5; }\n")
+    assert main(["compile", str(src), "-E", "main", "-T", "ps_3_0", "-o", "-"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("#version 330 core")
+    ok, log = spirv.check_glsl(out, "ps")
+    assert ok, log
+    assert main(["compile", str(src), "-E", "main", "-o", "-"]) == 2
