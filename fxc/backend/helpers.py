@@ -28,31 +28,32 @@ def _ivec(t: str) -> str:
 def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
     """(GLSL function name, its definition) for helper `name` on GLSL type t."""
     z = _zero(t)
-    defs = {
-        "fmod": (f"fxc_fmod", f"{t} fxc_fmod({t} a, {t} b)\n{{\n    return a - b * trunc(a / b);\n}}"),
-        "idiv": ("fxc_idiv", f"{t} fxc_idiv({t} a, {t} b)\n{{\n    {t} q = abs(a) / abs(b);\n"
+    defs = {  # built lazily: only the requested entry is formatted for t
+
+        "fmod": lambda: (f"fxc_fmod", f"{t} fxc_fmod({t} a, {t} b)\n{{\n    return a - b * trunc(a / b);\n}}"),
+        "idiv": lambda: ("fxc_idiv", f"{t} fxc_idiv({t} a, {t} b)\n{{\n    {t} q = abs(a) / abs(b);\n"
                              f"    return q * sign(a) * sign(b);\n}}"),
-        "imod": ("fxc_imod", f"{t} fxc_imod({t} a, {t} b)\n{{\n    return a - b * fxc_idiv(a, b);\n}}"),
-        "clip": ("fxc_clip", f"void fxc_clip({t} x)\n{{\n    if ({'x < 0.0' if t == 'float' else 'any(lessThan(x, ' + z + '))'})\n"
+        "imod": lambda: ("fxc_imod", f"{t} fxc_imod({t} a, {t} b)\n{{\n    return a - b * fxc_idiv(a, b);\n}}"),
+        "clip": lambda: ("fxc_clip", f"void fxc_clip({t} x)\n{{\n    if ({'x < 0.0' if t == 'float' else 'any(lessThan(x, ' + z + '))'})\n"
                              "        discard;\n}"),
-        "sincos": ("fxc_sincos", f"void fxc_sincos({t} x, out {t} s, out {t} c)\n{{\n    s = sin(x);\n"
+        "sincos": lambda: ("fxc_sincos", f"void fxc_sincos({t} x, out {t} s, out {t} c)\n{{\n    s = sin(x);\n"
                                  "    c = cos(x);\n}"),
-        "modf": ("fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n    return modf(x, ip);\n}}"),
-        "frexp": ("fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n    {_ivec(t)} ie;\n"
+        "modf": lambda: ("fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n    return modf(x, ip);\n}}"),
+        "frexp": lambda: ("fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n    {_ivec(t)} ie;\n"
                                f"    {t} m = frexp(x, ie);\n    e = {t}(ie);\n    return m;\n}}"),
-        "lit": ("fxc_lit", "vec4 fxc_lit(float n_dot_l, float n_dot_h, float m)\n{\n"
+        "lit": lambda: ("fxc_lit", "vec4 fxc_lit(float n_dot_l, float n_dot_h, float m)\n{\n"
                            "    float spec = (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : pow(n_dot_h, m);\n"
                            "    return vec4(1.0, max(n_dot_l, 0.0), spec, 1.0);\n}"),
-        "isfinite": ("fxc_isfinite", f"{_bvec(t)} fxc_isfinite({t} x)\n{{\n"
+        "isfinite": lambda: ("fxc_isfinite", f"{_bvec(t)} fxc_isfinite({t} x)\n{{\n"
                      + ("    return !isinf(x) && !isnan(x);\n}" if t == "float" else
                         f"    return not({_bvec(t)}(uvec{t[-1]}(isinf(x)) | uvec{t[-1]}(isnan(x))));\n}}")),
-        "sign": ("fxc_sign", f"{_ivec(t)} fxc_sign({t} x)\n{{\n    return {_ivec(t)}(sign(x));\n}}"),
-        "dot": ("fxc_dot", f"{extra} fxc_dot({t} a, {t} b)\n{{\n    {t} p = a * b;\n    return "
+        "sign": lambda: ("fxc_sign", f"{_ivec(t)} fxc_sign({t} x)\n{{\n    return {_ivec(t)}(sign(x));\n}}"),
+        "dot": lambda: ("fxc_dot", f"{extra} fxc_dot({t} a, {t} b)\n{{\n    {t} p = a * b;\n    return "
                 + (" + ".join(f"p[{k}]" for k in range(int(t[-1]))) if t[-1].isdigit() else "p") + ";\n}"),
-        "splat_matrix": ("fxc_splat_" + t, f"{t} fxc_splat_{t}(float x)\n{{\n    return {t}("
+        "splat_matrix": lambda: ("fxc_splat_" + t, f"{t} fxc_splat_{t}(float x)\n{{\n    return {t}("
                          + ", ".join("x" for _ in range(_mat_components(t))) + ");\n}"),
     }
-    return defs[name]
+    return defs[name]()
 
 
 def _mat_components(t: str) -> int:
