@@ -18,6 +18,8 @@ class Dialect:
     texture_query_levels: bool = False
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
+    vertex_id: str = "gl_VertexID"  # Vulkan GLSL names the vertex and instance index differently
+    instance_id: str = "gl_InstanceID"
 
 
 DIALECTS = {
@@ -25,5 +27,5 @@ DIALECTS = {
     "es300": Dialect("es300", "#version 300 es", es=True, gpu_shader5=""),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, texture_query_levels=True, derivative_control=True,
-                       mix_select_any=True),
+                       mix_select_any=True, vertex_id="gl_VertexIndex", instance_id="gl_InstanceIndex"),
 }

@@ -50,6 +50,11 @@ def float_literal(v: float) -> str:
         return "uintBitsToFloat(0x7f800000u)" if v > 0 else "uintBitsToFloat(0xff800000u)"
     v = struct.unpack("f", struct.pack("f", v))[0]
     text = repr(float(v))
+    for digits in range(6, 10):  # the shortest spelling that reads back as the same float32
+        short = f"{v:.{digits}g}"
+        if struct.unpack("f", struct.pack("f", float(short)))[0] == v:
+            text = short
+            break
     if "e" not in text and "." not in text:
         text += ".0"
     return text
@@ -476,6 +481,8 @@ class Emitter:
 
     def sampler_ref(self, x: ir.Expr) -> str:
         """The combined sampler for a DX9 sampler expression."""
+        while isinstance(x, ir.Convert):  # a generic `sampler` passed where sampler3D is expected
+            x = x.operand
         root, index = x, ""
         if isinstance(x, ir.Index):
             root, index = x.base, f"[{self.expr(x.index)}]"
@@ -652,10 +659,12 @@ class Emitter:
         return "sampler2D"
 
     def function(self, fn: ir.Function) -> None:
+        outer = dict(self.names)  # locals are named per function; globals stay
         params = ", ".join(self.param(p, fn) for p in fn.decl.params)
         self.line(f"{self.type(fn.decl.return_type)} {self.fn_names[fn.decl.uid]}({params})")
         self.s_Block(fn.body)
         self.line("")
+        self.names = outer
 
     # ------------------------------------------------------------------ the shader
 

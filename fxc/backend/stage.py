@@ -177,7 +177,8 @@ class StageWriter(Emitter):
                 return "gl_FrontFacing"
             return self.fit("(gl_FrontFacing ? 1.0 : -1.0)", T.FLOAT, t)
         if a.builtin in ("gl_VertexID", "gl_InstanceID", "gl_PrimitiveID"):
-            return self.fit(a.builtin, T.INT, t)
+            name = {"gl_VertexID": self.d.vertex_id, "gl_InstanceID": self.d.instance_id}.get(a.builtin, a.builtin)
+            return self.fit(name, T.INT, t)
         if a.builtin == "unread-position":
             return self.fit("vec4(0.0)", T.Vector(T.Kind.FLOAT, 4), t)
         var = a.var

@@ -20,8 +20,8 @@ _PREFIX = {None: "", T.Kind.INT: "i", T.Kind.UINT: "u"}
 
 
 def _root_var(e: ir.Expr) -> ir.Variable | None:
-    while isinstance(e, ir.Index):
-        e = e.base
+    while isinstance(e, (ir.Index, ir.Convert)):
+        e = e.base if isinstance(e, ir.Index) else e.operand
     return e.var if isinstance(e, ir.VarRef) else None
 
 

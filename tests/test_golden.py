@@ -1,0 +1,39 @@
+"""Golden GLSL: the emitted shaders of tests/golden/inputs, for every dialect, compared with the
+committed files.  `pytest tests/test_golden.py --update-goldens` rewrites them so reviewers read
+the change as a diff.  Every golden is also accepted by glslangValidator, and glsl330 ones link."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fxc.backend import spirv
+from fxc.diagnostics import render_all
+from fxc.pipeline import compile_file
+
+HERE = Path(__file__).resolve().parent / "golden"
+INPUTS = sorted((HERE / "inputs").glob("*.fx"))
+DIALECTS = ("glsl330", "es300", "glsl450")
+EXT = {"vs": "vert", "ps": "frag"}
+
+
+@pytest.mark.parametrize("dialect", DIALECTS)
+@pytest.mark.parametrize("path", INPUTS, ids=[p.stem for p in INPUTS])
+def test_golden(path, dialect, request):
+    r = compile_file(str(path), dialect)
+    assert r.ok, render_all(r.diags)
+    update = request.config.getoption("--update-goldens")
+    for cp in r.passes:
+        for stage, src in cp.sources.items():
+            golden = HERE / dialect / f"{path.stem}.{cp.technique}.{cp.name}.{EXT[stage]}"
+            if update:
+                golden.parent.mkdir(parents=True, exist_ok=True)
+                golden.write_text(src)
+            assert golden.exists(), f"missing golden {golden.name}: run pytest --update-goldens"
+            assert src == golden.read_text(), f"{golden.name} differs from the emitted shader"
+            ok, log = spirv.check_glsl(src, stage)
+            assert ok, log
+        if dialect == "glsl330":
+            from gpu import link
+            link(cp.sources["vs"], cp.sources["ps"]).release()
