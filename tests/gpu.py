@@ -52,3 +52,79 @@ def render_quad(vertex: str, fragment: str, size=(4, 4), uniforms=None, attribut
     for o in (vao, vbo, fbo, tex, prog):
         o.release()
     return data.copy()
+
+
+QUAD = np.array([-1, 1, 0, 1, 0, 0, 1, 1, 0, 1, 1, 0, -1, -1, 0, 1, 0, 1, 1, -1, 0, 1, 1, 1], dtype="f4")
+SPIR_V_FORMAT = 0x9551  # GL_SHADER_BINARY_FORMAT_SPIR_V
+
+
+def gl():
+    """PyOpenGL's GL module, on the EGL context moderngl made current."""
+    import os
+
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    context()
+    import OpenGL
+
+    OpenGL.ERROR_CHECKING = False  # moderngl owns the context; statuses are checked explicitly
+    from OpenGL import GL
+
+    return GL
+
+
+def has_gl_spirv() -> bool:
+    return "GL_ARB_gl_spirv" in context().extensions
+
+
+def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None = None) -> np.ndarray:
+    """Like render_quad, for SPIR-V modules loaded through GL_ARB_gl_spirv; the quad's POSITION is
+    attribute 0 and TEXCOORD0 attribute 1; `ubo` holds the std140 uniform block (binding 0)."""
+    import ctypes
+
+    GL = gl()
+    from OpenGL.GL.ARB.gl_spirv import glSpecializeShaderARB
+
+    specialize = GL.glSpecializeShader if bool(GL.glSpecializeShader) else glSpecializeShaderARB
+    ctx = context()
+    prog = GL.glCreateProgram()
+    shaders = []
+    for module, kind in ((vertex, GL.GL_VERTEX_SHADER), (fragment, GL.GL_FRAGMENT_SHADER)):
+        sh = GL.glCreateShader(kind)
+        GL.glShaderBinary(1, [sh], SPIR_V_FORMAT, module, len(module))
+        specialize(sh, b"main", 0, None, None)
+        if not GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS):
+            raise RuntimeError(GL.glGetShaderInfoLog(sh))
+        GL.glAttachShader(prog, sh)
+        shaders.append(sh)
+    GL.glLinkProgram(prog)
+    if not GL.glGetProgramiv(prog, GL.GL_LINK_STATUS):
+        raise RuntimeError(GL.glGetProgramInfoLog(prog))
+    tex = ctx.texture(size, 4, dtype="f4")
+    fbo = ctx.framebuffer([tex])
+    fbo.use()
+    fbo.clear(0, 0, 0, 0)
+    vbo = ctx.buffer(QUAD.tobytes())
+    ubuf = ctx.buffer(ubo) if ubo else None
+    vao = GL.glGenVertexArrays(1)
+    GL.glBindVertexArray(vao)
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, vbo.glo)
+    GL.glEnableVertexAttribArray(0)
+    GL.glVertexAttribPointer(0, 4, GL.GL_FLOAT, False, 24, ctypes.c_void_p(0))
+    GL.glEnableVertexAttribArray(1)
+    GL.glVertexAttribPointer(1, 2, GL.GL_FLOAT, False, 24, ctypes.c_void_p(16))
+    if ubuf is not None:
+        GL.glBindBufferBase(GL.GL_UNIFORM_BUFFER, 0, ubuf.glo)
+    GL.glUseProgram(prog)
+    GL.glViewport(0, 0, *size)
+    GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, 0, 4)
+    GL.glFinish()
+    data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype="f4").reshape(size[1], size[0], 4).copy()
+    GL.glUseProgram(0)
+    GL.glBindVertexArray(0)
+    GL.glDeleteVertexArrays(1, [vao])
+    for sh in shaders:
+        GL.glDeleteShader(sh)
+    GL.glDeleteProgram(prog)
+    for o in (vbo, fbo, tex) + ((ubuf,) if ubuf else ()):
+        o.release()
+    return data
