@@ -76,7 +76,8 @@ def has_gl_spirv() -> bool:
     return "GL_ARB_gl_spirv" in context().extensions
 
 
-def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None = None) -> np.ndarray:
+def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None = None,
+                 entries=(b"main", b"main")) -> np.ndarray:
     """Like render_quad, for SPIR-V modules loaded through GL_ARB_gl_spirv; the quad's POSITION is
     attribute 0 and TEXCOORD0 attribute 1; `ubo` holds the std140 uniform block (binding 0)."""
     import ctypes
@@ -88,10 +89,11 @@ def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None 
     ctx = context()
     prog = GL.glCreateProgram()
     shaders = []
-    for module, kind in ((vertex, GL.GL_VERTEX_SHADER), (fragment, GL.GL_FRAGMENT_SHADER)):
+    for module, kind, entry in ((vertex, GL.GL_VERTEX_SHADER, entries[0]),
+                                (fragment, GL.GL_FRAGMENT_SHADER, entries[1])):
         sh = GL.glCreateShader(kind)
         GL.glShaderBinary(1, [sh], SPIR_V_FORMAT, module, len(module))
-        specialize(sh, b"main", 0, None, None)
+        specialize(sh, entry, 0, None, None)
         if not GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS):
             raise RuntimeError(GL.glGetShaderInfoLog(sh))
         GL.glAttachShader(prog, sh)

@@ -71,7 +71,7 @@ def moderngl_uniforms(values: dict) -> dict:
         v = np.asarray(v)
         if v.ndim == 0:
             out[k] = v.item()
-        elif v.ndim == 2 and v.shape[0] == v.shape[1] == 4 and k == "M":
+        elif v.ndim == 2 and v.shape[0] == v.shape[1]:  # a matrix, HLSL rows as its bytes
             out[k] = tuple(float(x) for x in v.flatten())
         elif v.ndim == 2:
             out[k] = [tuple(float(x) for x in row) for row in v]

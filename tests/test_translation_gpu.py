@@ -69,29 +69,35 @@ def test_matrix_product_and_componentwise_multiply():
     assert np.allclose(got, (a * b).flatten())
 
 
-@pytest.mark.parametrize("expr,expected", [
+SCALAR_CASES = [
     ("fmod(-7.5, 2)", -1.5), ("fmod(7.5, -2)", 1.5), ("frac(-0.25)", 0.75),
     ("round(2.5)", 2.0), ("round(-2.5)", -2.0), ("round(3.5)", 4.0),
     ("(float)(-7 / 2)", -3.0), ("(float)(-7 % 2)", -1.0), ("(float)(7 % -2)", 1.0),
     ("saturate(1.5)", 1.0), ("sign(-3.0)", -1.0), ("lerp(2.0, 4.0, 0.25)", 2.5),
     ("step(0.5, 0.5)", 1.0), ("(float)(5u >> 1)", 2.0), ("(float)(-8 >> 1)", -4.0),
-])
+]
+
+
+@pytest.mark.parametrize("expr,expected", SCALAR_CASES)
 def test_scalar_semantics(expr, expected):
     got = value(f"float r = {expr}; return float4(r, 0, 0, 1);")
     assert got[0] == pytest.approx(expected, abs=1e-6)
 
 
-@pytest.mark.parametrize("expr,expected", [
+VECTOR_INPUTS = {"a": (-7.5, 7.5, -1.5, 0.0), "b": (2.0, -2.0, 2.0, 4.0)}
+VECTOR_CASES = [
     ("fmod(a, b)", [-1.5, 1.5, -1.5, 0.0]),
     ("(float4)((int4)a / (int4)b)", [-3.0, -3.0, 0.0, 0.0]),
     ("(float4)((int4)a % (int4)b)", [-1.0, 1.0, -1.0, 0.0]),
     ("round(a)", [-8.0, 8.0, -2.0, 0.0]),
     ("a > b ? a : b", [2.0, 7.5, 2.0, 4.0]),
     ("a < b", [1.0, 0.0, 1.0, 1.0]),
-])
+]
+
+
+@pytest.mark.parametrize("expr,expected", VECTOR_CASES)
 def test_vector_semantics_on_uniform_inputs(expr, expected):
-    u = {"a": (-7.5, 7.5, -1.5, 0.0), "b": (2.0, -2.0, 2.0, 4.0)}
-    got = value(f"return (float4)({expr});", "float4 a; float4 b;", u)
+    got = value(f"return (float4)({expr});", "float4 a; float4 b;", VECTOR_INPUTS)
     assert np.allclose(got, expected), got
 
 
