@@ -16,7 +16,8 @@ How it is built, and why:
   Arguments are fully expanded before substitution unless next to `#` or `##`.
 * `#if` nesting and include nesting live on explicit stacks; the two recursive parts (argument
   pre-expansion and the `#if` expression parser) bound their depth, and the total number of tokens
-  made by expansion is bounded, so no input can exhaust the Python stack or loop forever.
+  made by expansion, of files entered by `#include` and of output tokens are bounded, so no input
+  can exhaust the Python stack or loop forever.
 * Problems are reported to `Diagnostics`; nothing is raised for bad input.
 """
 
@@ -342,6 +343,7 @@ class _Reader:
 _MAX_EXPR_DEPTH = 200      # recursion in an #if expression (each level is one Python frame)
 _MAX_ARG_DEPTH = 100       # macro invocations nested in arguments (each costs ~4 Python frames)
 _MASK = (1 << 64) - 1
+_MAX_LINE = 2**31 - 1       # the largest #line number (C99)
 _BINARY = {"*": 10, "/": 10, "%": 10, "+": 9, "-": 9, "<<": 8, ">>": 8, "<": 7, ">": 7, "<=": 7,
            ">=": 7, "==": 6, "!=": 6, "&": 5, "^": 4, "|": 3, "&&": 2, "||": 1}
 _UNARY = frozenset("+-~!")
@@ -380,6 +382,8 @@ def _integer(t: PPToken) -> tuple[int, bool]:
         if not digits.isdigit() or "8" in digits or "9" in digits:
             raise _ExprError(f"invalid digit in octal constant '{t.text}'", t.span)
         value = int(digits, 8)
+    elif len(digits) > 20:  # more than 64 bits, and maybe more digits than int() converts
+        raise _ExprError(f"integer constant '{t.text}' is too large", t.span)
     else:
         value = int(digits)
     if value > _MASK:
@@ -592,13 +596,17 @@ class _Preprocessor:
     """The state of one preprocessing run: macros, the include stack and the #if stack."""
 
     def __init__(self, sources: SourceManager, diags: Diagnostics, include_dirs: Sequence[str],
-                 max_include_depth: int, max_expansion_tokens: int):
+                 max_include_depth: int, max_expansion_tokens: int, max_includes: int,
+                 max_output_tokens: int):
         self.sources = sources
         self.diags = diags
         self.include_dirs = list(include_dirs)
         self.max_include_depth = max_include_depth
         self.max_expansion_tokens = max_expansion_tokens
         self.budget = max_expansion_tokens
+        self.max_includes = max_includes
+        self.includes = 0  # files entered by #include (a guarded or #pragma once file skipped is not)
+        self.max_output_tokens = max_output_tokens
         self.out: list[PPToken] = []
         self.macros: dict[str, _Macro] = {}
         self.disabled: set[str] = set()
@@ -638,6 +646,10 @@ class _Preprocessor:
                     break
             else:
                 out.extend(line)
+            if len(out) > self.max_output_tokens:  # a header included over and over
+                self.diags.error("pp-output-too-large", f"preprocessed output too large (more than "
+                                 f"{self.max_output_tokens} tokens)", line[0].span)
+                raise _Stop
 
     def _lex_file(self, file: SourceFile) -> _Lexed:
         lexed = self.lexed.get(file.id)
@@ -827,6 +839,9 @@ class _Preprocessor:
             stringize = function_like and p < 0 and _is_punct(bt, "#") and i + 1 < n and slots[i + 1] >= 0
             if stringize:
                 text = self._stringize(args[slots[i + 1]])
+                if not _LITERAL.fullmatch(text):  # a stray backslash or quote in the argument
+                    self.diags.error("pp-stringize", f"stringizing an argument of macro '{m.name}' "
+                                     "does not give a valid string literal", name.span)
                 item = [_token(PPToken, STRING, text, span, record, space)]
                 i += 2
             elif function_like and p >= 0:
@@ -1046,6 +1061,11 @@ class _Preprocessor:
             self.diags.error("pp-include-depth", f"#include nested too deeply (more than "
                              f"{self.max_include_depth} levels)", self._whole(line))
             return
+        self.includes += 1
+        if self.includes > self.max_includes:  # headers that include each other twice, ...
+            self.diags.error("pp-include-limit", f"too many files included (more than "
+                             f"{self.max_includes})", self._whole(line))
+            raise _Stop
         self._push_file(file)
 
     def _include_name(self, line: list[PPToken], fs: _FileState) -> tuple[str, Span] | None:
@@ -1209,10 +1229,15 @@ class _Preprocessor:
 
     def _line(self, line: list[PPToken], fs: _FileState) -> None:
         toks = self._expand_list(line[2:])
-        if not toks or toks[0].kind != NUMBER or not toks[0].text.isdigit():
+        number = toks[0].text if toks and toks[0].kind == NUMBER else ""
+        digits = number.lstrip("0")
+        if not number.isdigit() or not digits:
             where = toks[0].span if toks else self._head(line)
             self.diags.error("pp-bad-directive", "#line directive requires a positive integer argument",
                              where)
+            return
+        if len(digits) > 10 or int(digits) > _MAX_LINE:
+            self.diags.error("pp-bad-directive", "#line number out of range", toks[0].span)
             return
         name = None
         if len(toks) > 1:
@@ -1223,7 +1248,7 @@ class _Preprocessor:
             name = re.sub(r"\\(.)", r"\1", toks[1].text[1:-1])
             self._extra(line, toks[2:])
         physical, _ = fs.file.physical_line_col(fs.lexed.ends[fs.i - 1])
-        fs.file.add_line_remap(physical + 1, int(toks[0].text), name)
+        fs.file.add_line_remap(physical + 1, int(digits), name)
 
     def _pragma(self, line: list[PPToken], fs: _FileState) -> None:
         toks = line[2:]
@@ -1255,13 +1280,17 @@ def preprocess(file: SourceFile, sources: SourceManager, diags: Diagnostics, *,
                defines: Mapping[str, str] | None = None,
                include_dirs: Sequence[str] = (),
                max_include_depth: int = 200,
-               max_expansion_tokens: int = 5_000_000) -> list[PPToken]:
+               max_expansion_tokens: int = 5_000_000,
+               max_includes: int = 10_000,
+               max_output_tokens: int = 5_000_000) -> list[PPToken]:
     """Preprocess `file` into tokens whose spans point into the original files.
 
     `defines` are `-D` macros (NAME -> replacement text; NAME may be `F(x)`), defined in a
-    synthetic "<command line>" file so their definitions have real spans.
+    synthetic "<command line>" file so their definitions have real spans.  The limits bound the
+    work any input can cause; passing one reports an error and ends preprocessing.
     """
-    pp = _Preprocessor(sources, diags, include_dirs, max_include_depth, max_expansion_tokens)
+    pp = _Preprocessor(sources, diags, include_dirs, max_include_depth, max_expansion_tokens,
+                       max_includes, max_output_tokens)
     # Preprocessing makes many small objects and no reference cycles, and the cyclic collector's
     # passes over them would cost about half as much again as making them.
     collecting = gc.isenabled()

@@ -120,6 +120,9 @@ class SourceManager:
     _by_path: dict[str, SourceFile] = field(default_factory=dict)
 
     def add(self, path: str, text: str, name: str | None = None) -> SourceFile:
+        """Register text held in memory (a leading BOM is dropped, as `decode` drops it)."""
+        if text.startswith("\ufeff"):
+            text = text[1:]
         f = SourceFile(len(self.files), path, text, name)
         self.files.append(f)
         self._by_path[path] = f

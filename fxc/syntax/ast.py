@@ -3,6 +3,9 @@
 Spans are excluded from equality, so two parses of the same program compare equal whatever their
 layout (the printer's round-trip test relies on it).  Nodes hold tuples, never lists, so every
 node is hashable and immutable; passes build new nodes with `dataclasses.replace`.
+
+Equality, hashing and repr are the dataclass ones in meaning, but computed without recursion (a
+sum of many terms is a deep left-nested tree), so they work at any depth.
 """
 
 from __future__ import annotations
@@ -17,9 +20,24 @@ def _span():
     return field(default=None, compare=False, repr=False, kw_only=True)
 
 
-@dataclass(frozen=True)
+# Every node class: `==`, hash and repr come from Node (iterative), not from the dataclass.
+_node = dataclass(frozen=True, eq=False, repr=False)
+
+
+@_node
 class Node:
     span: Span | None = _span()
+
+    def __eq__(self, other):
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return _equal(self, other)
+
+    def __hash__(self):
+        return _hash(self)
+
+    def __repr__(self):
+        return _repr(self)
 
     def children(self) -> Iterator["Node"]:
         """Direct child nodes, in source order."""
@@ -38,7 +56,7 @@ class Node:
 # --------------------------------------------------------------------------- types
 
 
-@dataclass(frozen=True)
+@_node
 class TypeRef(Node):
     """A written type: `float4`, `Texture2D<float4>`, `matrix<float,4,4>`, `MyStruct`.
 
@@ -51,7 +69,7 @@ class TypeRef(Node):
     struct_keyword: bool = False
 
 
-@dataclass(frozen=True)
+@_node
 class StructDef(Node):
     name: str | None
     members: tuple["VarDecl", ...]
@@ -60,34 +78,34 @@ class StructDef(Node):
 # --------------------------------------------------------------------------- expressions
 
 
-@dataclass(frozen=True)
+@_node
 class Expr(Node):
     pass
 
 
-@dataclass(frozen=True)
+@_node
 class Name(Expr):
     id: str
 
 
-@dataclass(frozen=True)
+@_node
 class IntLit(Expr):
     value: int
     text: str
 
 
-@dataclass(frozen=True)
+@_node
 class FloatLit(Expr):
     value: float
     text: str
 
 
-@dataclass(frozen=True)
+@_node
 class BoolLit(Expr):
     value: bool
 
 
-@dataclass(frozen=True)
+@_node
 class StringLit(Expr):
     """Adjacent literals `"a" "b"` are one node; `parts` keep the source spelling."""
 
@@ -95,52 +113,52 @@ class StringLit(Expr):
     parts: tuple[str, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Unary(Expr):
     op: str  # + - ! ~ ++ -- (prefix)
     operand: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class Postfix(Expr):
     op: str  # ++ --
     operand: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class Binary(Expr):
     op: str
     left: Expr
     right: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class Assign(Expr):
     op: str  # = += -= ...
     target: Expr
     value: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class Conditional(Expr):
     cond: Expr
     then: Expr
     otherwise: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class Comma(Expr):
     exprs: tuple[Expr, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Cast(Expr):
     type: TypeRef
     dims: tuple["Expr | None", ...]
     operand: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class Call(Expr):
     """`f(x)`, and method calls `t.Sample(s, uv)` (callee is a Member)."""
 
@@ -148,13 +166,13 @@ class Call(Expr):
     args: tuple[Expr, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Constructor(Expr):
     type: TypeRef
     args: tuple[Expr, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Member(Expr):
     """`.name`: struct fields, swizzles (`.xyz`, `._m00`), method names."""
 
@@ -162,20 +180,20 @@ class Member(Expr):
     name: str
 
 
-@dataclass(frozen=True)
+@_node
 class Index(Expr):
     obj: Expr
     index: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class InitList(Expr):
     """`{ a, b, {c, d} }` in initialisers."""
 
     items: tuple[Expr, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Compile(Expr):
     """`compile ps_3_0 F(args)`."""
 
@@ -184,28 +202,28 @@ class Compile(Expr):
     args: tuple[Expr, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class SamplerStateBlock(Expr):
     """`sampler_state { ... }` as an initialiser."""
 
     states: tuple["StateAssign", ...]
 
 
-@dataclass(frozen=True)
+@_node
 class TextureRef(Expr):
     """`<name>` in a state assignment (`Texture = <tex>;`)."""
 
     name: str
 
 
-@dataclass(frozen=True)
+@_node
 class AsmBlock(Expr):
     """An `asm { ... }` shader: recognised so the checker can reject it clearly."""
 
     text: str
 
 
-@dataclass(frozen=True)
+@_node
 class KeywordValue(Expr):
     """A state value spelled as a keyword (`MinFilter = linear;`, `point`)."""
 
@@ -215,19 +233,19 @@ class KeywordValue(Expr):
 # --------------------------------------------------------------------------- declarations
 
 
-@dataclass(frozen=True)
+@_node
 class Semantic(Node):
     name: str
 
 
-@dataclass(frozen=True)
+@_node
 class Register(Node):
     """`register(c0)`, `register(vs, c20)`, `register(t0, space1)`."""
 
     args: tuple[str, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class PackOffset(Node):
     """`packoffset(c1.y)`."""
 
@@ -238,7 +256,7 @@ class PackOffset(Node):
 Binding = Union[Semantic, Register, PackOffset]
 
 
-@dataclass(frozen=True)
+@_node
 class Annotation(Node):
     modifiers: tuple[str, ...]
     type: TypeRef
@@ -247,7 +265,7 @@ class Annotation(Node):
     value: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class StateAssign(Node):
     """`Name = value;` or `Name[i] = value;` in a pass, sampler_state or state object."""
 
@@ -256,14 +274,14 @@ class StateAssign(Node):
     value: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class StateCall(Node):
     """A D3D10 pass statement: `SetVertexShader(CompileShader(vs_4_0, VS()));`."""
 
     call: Call
 
 
-@dataclass(frozen=True)
+@_node
 class Declarator(Node):
     name: str
     dims: tuple[Expr | None, ...] = ()
@@ -273,14 +291,14 @@ class Declarator(Node):
     states: tuple[StateAssign, ...] | None = None  # `SamplerState s { ... }`
 
 
-@dataclass(frozen=True)
+@_node
 class VarDecl(Node):
     modifiers: tuple[str, ...]
     type: TypeRef | StructDef
     declarators: tuple[Declarator, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class StructDecl(Node):
     """`struct S { ... };`, optionally declaring variables: `struct S { ... } s;`."""
 
@@ -289,14 +307,14 @@ class StructDecl(Node):
     declarators: tuple[Declarator, ...] = ()
 
 
-@dataclass(frozen=True)
+@_node
 class Typedef(Node):
     modifiers: tuple[str, ...]
     type: TypeRef | StructDef
     names: tuple[Declarator, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Attribute(Node):
     """`[unroll]`, `[unroll(4)]`, `[numthreads(8,8,1)]`."""
 
@@ -304,7 +322,7 @@ class Attribute(Node):
     args: tuple[Expr, ...] = ()
 
 
-@dataclass(frozen=True)
+@_node
 class Param(Node):
     modifiers: tuple[str, ...]
     type: TypeRef
@@ -314,7 +332,7 @@ class Param(Node):
     default: Expr | None = None
 
 
-@dataclass(frozen=True)
+@_node
 class Function(Node):
     attributes: tuple[Attribute, ...]
     modifiers: tuple[str, ...]
@@ -325,7 +343,7 @@ class Function(Node):
     body: "Block | None"  # None for a prototype
 
 
-@dataclass(frozen=True)
+@_node
 class CBuffer(Node):
     kind: str  # cbuffer | tbuffer
     name: str
@@ -333,14 +351,14 @@ class CBuffer(Node):
     members: tuple[VarDecl, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Pass(Node):
     name: str | None
     annotations: tuple[Annotation, ...] | None
     states: tuple[StateAssign | StateCall, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Technique(Node):
     keyword: str  # technique | technique10 | technique11, lower-cased
     name: str | None
@@ -348,7 +366,7 @@ class Technique(Node):
     passes: tuple[Pass, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Pragma(Node):
     text: str
 
@@ -356,32 +374,32 @@ class Pragma(Node):
 # --------------------------------------------------------------------------- statements
 
 
-@dataclass(frozen=True)
+@_node
 class Stmt(Node):
     pass
 
 
-@dataclass(frozen=True)
+@_node
 class Block(Stmt):
     stmts: tuple[Stmt, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class DeclStmt(Stmt):
     decl: VarDecl | StructDecl | Typedef
 
 
-@dataclass(frozen=True)
+@_node
 class ExprStmt(Stmt):
     expr: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class EmptyStmt(Stmt):
     pass
 
 
-@dataclass(frozen=True)
+@_node
 class If(Stmt):
     attributes: tuple[Attribute, ...]
     cond: Expr
@@ -389,7 +407,7 @@ class If(Stmt):
     otherwise: Stmt | None
 
 
-@dataclass(frozen=True)
+@_node
 class For(Stmt):
     attributes: tuple[Attribute, ...]
     init: Stmt  # DeclStmt, ExprStmt or EmptyStmt
@@ -398,21 +416,21 @@ class For(Stmt):
     body: Stmt
 
 
-@dataclass(frozen=True)
+@_node
 class While(Stmt):
     attributes: tuple[Attribute, ...]
     cond: Expr
     body: Stmt
 
 
-@dataclass(frozen=True)
+@_node
 class DoWhile(Stmt):
     attributes: tuple[Attribute, ...]
     body: Stmt
     cond: Expr
 
 
-@dataclass(frozen=True)
+@_node
 class SwitchCase(Node):
     """One label and the statements after it (empty when it falls through to the next)."""
 
@@ -420,29 +438,29 @@ class SwitchCase(Node):
     body: tuple[Stmt, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Switch(Stmt):
     attributes: tuple[Attribute, ...]
     expr: Expr
     cases: tuple[SwitchCase, ...]
 
 
-@dataclass(frozen=True)
+@_node
 class Break(Stmt):
     pass
 
 
-@dataclass(frozen=True)
+@_node
 class Continue(Stmt):
     pass
 
 
-@dataclass(frozen=True)
+@_node
 class Discard(Stmt):
     pass
 
 
-@dataclass(frozen=True)
+@_node
 class Return(Stmt):
     value: Expr | None
 
@@ -453,7 +471,7 @@ class Return(Stmt):
 Decl = Union[VarDecl, StructDecl, Typedef, Function, CBuffer, Technique, Pragma]
 
 
-@dataclass(frozen=True)
+@_node
 class TranslationUnit(Node):
     decls: tuple[Decl, ...]
 
@@ -465,3 +483,115 @@ def walk(node: Node) -> Iterator[Node]:
         n = stack.pop()
         yield n
         stack.extend(reversed(list(n.children())))
+
+
+def node_deeper_than(node: Node, limit: int) -> Node | None:
+    """None when no node lies more than `limit` levels below `node` (which is level 1); else the
+    first node, in source order, at level `limit` with nodes below it.  No recursion."""
+    stack = [(node, 1)]
+    while stack:
+        n, depth = stack.pop()
+        below = []
+        for name in _compared(n.__class__):
+            v = getattr(n, name)
+            if isinstance(v, Node):
+                below.append(v)
+            elif isinstance(v, tuple):
+                below += [x for x in v if isinstance(x, Node)]
+        if below:
+            if depth >= limit:
+                return n
+            stack += [(x, depth + 1) for x in reversed(below)]
+    return None
+
+
+# --------------------------------------------------------------------------- ==, hash, repr
+
+_COMPARED: dict[type, tuple[str, ...]] = {}
+_SHOWN: dict[type, tuple[str, ...]] = {}
+
+
+def _compared(cls: type) -> tuple[str, ...]:
+    """The names of the fields that take part in equality (all but the span)."""
+    names = _COMPARED.get(cls)
+    if names is None:
+        names = _COMPARED[cls] = tuple(f.name for f in fields(cls) if f.compare)
+    return names
+
+
+def _shown(cls: type) -> tuple[str, ...]:
+    names = _SHOWN.get(cls)
+    if names is None:
+        names = _SHOWN[cls] = tuple(f.name for f in fields(cls) if f.repr)
+    return names
+
+
+def _equal(a: Node, b: Node) -> bool:
+    """The dataclass `==` (same class, equal compared fields), with an explicit stack."""
+    stack = [(a, b)]
+    while stack:
+        x, y = stack.pop()
+        if x is y:
+            continue
+        if isinstance(x, Node):
+            if y.__class__ is not x.__class__:
+                return False
+            stack.extend((getattr(x, n), getattr(y, n)) for n in _compared(x.__class__))
+        elif isinstance(x, tuple) and isinstance(y, tuple):
+            if len(x) != len(y):
+                return False
+            stack.extend(zip(x, y))
+        elif isinstance(y, Node) or x != y:
+            return False
+    return True
+
+
+_TUPLE = object()
+
+
+def _hash(node: Node) -> int:
+    """A hash of the class and compared fields of every node below; equal nodes hash equal."""
+    parts: list = []
+    stack: list = [node]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, Node):
+            parts.append(x.__class__)
+            stack.extend(getattr(x, n) for n in _compared(x.__class__))
+        elif isinstance(x, tuple):
+            parts += (_TUPLE, len(x))
+            stack.extend(x)
+        else:
+            parts.append(x)
+    return hash(tuple(parts))
+
+
+class _Text(str):
+    """A piece of repr output on `_repr`'s stack (as opposed to a value still to show)."""
+
+    __slots__ = ()
+
+
+def _repr(node: Node) -> str:
+    """The dataclass repr (`Name(id='x')`, spans left out), with an explicit stack."""
+    out: list[str] = []
+    stack: list = [node]
+    while stack:
+        x = stack.pop()
+        if type(x) is _Text:
+            out.append(x)
+        elif isinstance(x, Node):
+            items: list = [_Text(x.__class__.__qualname__ + "(")]
+            for k, name in enumerate(_shown(x.__class__)):
+                items += (_Text(f"{', ' if k else ''}{name}="), getattr(x, name))
+            items.append(_Text(")"))
+            stack.extend(reversed(items))
+        elif type(x) is tuple:
+            items = [_Text("(")]
+            for k, v in enumerate(x):
+                items += (_Text(", "), v) if k else (v,)
+            items.append(_Text(",)" if len(x) == 1 else ")"))
+            stack.extend(reversed(items))
+        else:
+            out.append(repr(x))
+    return "".join(out)

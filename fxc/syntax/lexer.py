@@ -68,6 +68,9 @@ FLOAT_RE = re.compile(
     r"(([0-9]+\.[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?|[0-9]+[eE][+-]?[0-9]+)([fFhHlL]?)\Z")
 
 
+MAX_INT = 2**64 - 1  # the largest integer literal
+
+
 def int_value(text: str) -> int:
     digits = INT_RE.match(text).group(1)
     if digits[:2] in ("0x", "0X"):
@@ -227,6 +230,13 @@ class Lexer:
                                  *expansion_notes(tok))
                 i += 1
                 continue
+            elif text[:1] in ('"', "'"):
+                # the preprocessor's token for a literal that runs to the end of its line
+                self.diags.error("syntax", f"missing terminating {text[0]} character"
+                                 if text[0] == "'" else "missing terminating '\"' character",
+                                 tok.span, *expansion_notes(tok))
+                i += 1
+                continue
             else:
                 shown = text if text.isprintable() else f"\\x{ord(text[0]):02x}"
                 self.diags.error("syntax", f"unexpected character '{shown}'", tok.span,
@@ -239,7 +249,15 @@ class Lexer:
 
     def _number(self, tok: PPToken, i: int) -> Token:
         text = tok.text
-        if INT_RE.match(text):
+        m = INT_RE.match(text)
+        if m:
+            digits = m.group(1)
+            # more than 64 bits (and maybe more decimal digits than int() converts)
+            if len(digits.lstrip("0")) > 22 or int_value(text) > MAX_INT:
+                self.diags.error("bad-number", "integer literal is too large", tok.span,
+                                 *expansion_notes(tok))
+                self.bad_tokens.add(i)
+                return _make("INT", "0", i, i)
             return _make("INT", text, i, i)
         if FLOAT_RE.match(text):
             return _make("FLOAT", text, i, i)

@@ -27,6 +27,11 @@ from .lexer import LexTables, Lexer, expansion_notes, float_value, int_value
 
 MAX_ERRORS_PER_FILE = 50
 
+# ASTs deeper than this (a declaration is level 1) are refused with a diagnostic, as brackets
+# nested deeper than lexer.MAX_NESTING are: later stages walk the tree recursively, a few Python
+# frames a level.  The front end itself (builder, ==, hash, repr, printer) works at any depth.
+MAX_DEPTH = 256
+
 
 class _TokenList(LarkLexer):
     """Lark's view of our lexer: the tokens are made before parsing starts."""
@@ -545,19 +550,22 @@ class Parser:
         while True:
             part = toks[pos:] if pos else toks
             try:
-                decls += self._build(part).decls
+                decls += self._build(part)
                 break
             except UnexpectedInput as e:
                 errors += 1
-                bad = self._report(e, toks)
+                bad = self._bad_index(e, toks)
                 if bounds is None:
                     bounds = _boundaries(toks)
                 good_end = max((b for b in bounds if pos < b <= bad), default=pos)
-                if good_end > pos:
+                if good_end > pos:  # the declarations before the error, reported first
                     try:
-                        decls += self._build(toks[pos:good_end]).decls
+                        decls += self._build(toks[pos:good_end])
                     except UnexpectedInput:
                         pass
+                    except _SyntaxIssue as issue:
+                        self.diags.error("syntax", issue.message, self._lark_tok_span(issue.token))
+                self._report(e, toks)
                 nxt = min((b for b in bounds if b > bad), default=len(toks))
                 if nxt >= len(toks) or errors >= MAX_ERRORS_PER_FILE:
                     break
@@ -570,17 +578,45 @@ class Parser:
             span = self.pp[0].span.to(self.pp[-1].span)
         return A.TranslationUnit(tuple(decls), span=span)
 
-    def _build(self, toks) -> A.TranslationUnit:
+    def _build(self, toks) -> list:
+        """The declarations of toks; those nested too deeply are reported and left out."""
         tree = _lark().parse(toks)
         try:
-            return _Builder(self.pp).transform(tree)
+            unit = _Builder(self.pp).transform(tree)
         except VisitError as e:
             if isinstance(e.orig_exc, _SyntaxIssue):
                 raise e.orig_exc from None
             raise
+        return [d for d in unit.decls if self._within_depth(d)]
+
+    def _within_depth(self, decl) -> bool:
+        """False, after a diagnostic, when decl's AST is deeper than MAX_DEPTH.  Later stages
+        (and anything recursive) may then rely on the bound."""
+        node = A.node_deeper_than(decl, MAX_DEPTH)
+        if node is None:
+            return True
+        if isinstance(node, A.Expr):
+            what = "expression"
+        elif isinstance(node, A.Stmt):
+            what = "statements"
+        elif isinstance(node, (A.TypeRef, A.StructDef)):
+            what = "type"
+        else:
+            what = "declaration"
+        self.diags.error("too-deep", f"{what} nested more than {MAX_DEPTH} levels deep",
+                         node.span or decl.span)
+        return False
 
     def _lark_tok_span(self, tok) -> Span:
         return self.pp[tok.start_pos].span.to(self.pp[tok.end_pos - 1].span)
+
+    @staticmethod
+    def _bad_index(e: UnexpectedInput, toks) -> int:
+        """The index (in toks) of the token a syntax error is about."""
+        tok = e.token if isinstance(e, UnexpectedToken) else None
+        if tok is None or tok.type == "$END":
+            return len(toks)
+        return next(k for k in range(len(toks)) if toks[k].start_pos == tok.start_pos)
 
     def _report(self, e: UnexpectedInput, toks) -> int:
         """Reports a syntax error; returns the index (in toks) of the offending token."""
@@ -588,14 +624,13 @@ class Parser:
         tok = e.token if isinstance(e, UnexpectedToken) else None
         expected = _acceptable(e)
         what = describe_expected(expected, tables) if expected else ""
+        bad_index = self._bad_index(e, toks)
         if tok is None or tok.type == "$END":
-            bad_index = len(toks)
             last = self.pp[-1] if self.pp else None
             span = None if last is None else Span(last.span.file, last.span.end, last.span.end)
             msg = "unexpected end of file" + (f", expected {what}" if what else "")
             self.diags.error("syntax", msg, span)
             return bad_index
-        bad_index = next(k for k in range(len(toks)) if toks[k].start_pos == tok.start_pos)
         pptok = self.pp[tok.start_pos]
         prev = self.pp[toks[bad_index - 1].end_pos - 1] if bad_index > 0 else None
         if tok.start_pos in self.lexical_errors:
