@@ -68,6 +68,13 @@ class EntryChecker:
         self.reported.add(key)
         self.c.error(code, message, span, *notes)
 
+    def check_shader(self, binding, decl: ir.FunctionDecl, where: str) -> None:
+        """One compiled shader on its own (a shader variable no pass may use): its signature and
+        the intrinsics it reaches.  What depends on the other stages waits for the pass."""
+        sm = _profile_model(binding.profile)
+        self.signature(decl, binding.stage, sm)
+        self.stage_rules(decl, binding.stage, sm, binding.profile, where)
+
     def check_pass(self, shaders, where: str) -> None:
         """shaders: (ShaderBinding, FunctionDecl) pairs of one pass."""
         sigs = {}

@@ -48,6 +48,7 @@ class EffectBuilder:
         self.module = module
         self.path = path
         self.entries = EntryChecker(checker, module)
+        self.shader_inits: dict[tuple, object] = {}  # (variable uid, array index) -> compiled shader
 
     def error(self, code, message, span, *notes):
         self.c.error(code, message, span, *notes)
@@ -115,6 +116,8 @@ class EffectBuilder:
         elif isinstance(dec.init, A.Compile) and not _is_shader(var.type):
             self.error("bad-init", f"'{var.name}' is a '{var.type}'; only shader variables take 'compile ...'",
                        dec.init.span)
+        if _is_shader(var.type) and dec.init is not None:
+            self.shader_initialisers(var, dec.init)
         value = None if _is_shader(var.type) else g.value
         return Parameter(var.name, var.type, var.semantic, self.annotations(dec.annotations), value,
                          var.modifiers, state_list, dec.span)
@@ -144,11 +147,21 @@ class EffectBuilder:
         value = self.state_value(sd, a.value)
         if value is _FAILED:
             return None
-        problem = states.check_value(sd, value)
+        problem = states.check_value(sd, value) or self.check_reference(sd, value)
         if problem:
             self.error("bad-state-value", problem, a.value.span)
             return None
         return StateAssignment(sd.name, index, value, states.value_text(sd, value), a.span)
+
+    def check_reference(self, sd, value) -> str | None:
+        """`Texture = <t>` must name a texture and `Sampler[0] = <s>` a sampler."""
+        if not isinstance(value, Ref) or sd.kind not in ("texture", "sampler"):
+            return None
+        sym = self.c.globals.lookup(value.name)
+        t = sym.type.element if isinstance(sym.type, T.Array) else sym.type
+        if isinstance(t, T.Texture if sd.kind == "texture" else T.Sampler):
+            return None
+        return f"{sd.name} expects a {sd.kind}, and '{value.name}' is a '{sym.type}'"
 
     def state_value(self, sd, e: A.Expr):
         """A state's value: enumeration names resolved by the state, references to parameters."""
@@ -194,6 +207,10 @@ class EffectBuilder:
 
     def enum_ident(self, sd, ident: str, span):
         v = states.resolve_ident(sd, ident)
+        if v is None and sd.enum is None and sd.kind != "bool":
+            # a state without named values (AlphaRef, DepthBias): the name can only be a parameter
+            self.error("undeclared", f"undeclared identifier '{ident}'{self.c.did_you_mean(ident)}", span)
+            return _FAILED
         if v is None:
             hint = states.suggest_value(sd, ident)
             self.error("bad-state-value", f"'{ident}' is not a value of state '{sd.name}'"
@@ -350,29 +367,47 @@ class EffectBuilder:
         return _FAILED
 
     def shader_variable(self, stage: str, var: ir.Variable, e: A.Expr, index):
-        """`VertexShader = vs;` or `(vsArray[i])`: resolved through the variable's initialiser."""
+        """`VertexShader = vs;` or `(vsArray[i])`: the shader the variable's initialiser compiled."""
         dec = self.c.global_decls.get(var.uid)
         if not _is_shader(var.type) or dec is None:
             self.error("bad-shader", f"'{var.name}' is a '{var.type}', not a shader", e.span)
             return _FAILED
-        init = dec.init
+        key = (var.uid, None)
         if isinstance(e, A.Index):
             k = self.c.const_int(e.index, "a shader array index")
             if k is None:
                 return _FAILED
-            if not isinstance(init, A.InitList) or not 0 <= k < len(init.items):
+            if not isinstance(dec.init, A.InitList) or not 0 <= k < len(dec.init.items):
                 self.error("bad-shader", f"'{var.name}' has no shader at index {k}", e.span)
                 return _FAILED
-            init = init.items[k]
-        if isinstance(init, A.Compile):
-            return self.compile(stage, init.profile, init.entry, init.args, e.span)
-        if isinstance(init, A.Call):  # CompileShader(vs_4_0, VS()), ConstructGSWithSO(...)
-            return self.shader_value(stage, init)
-        if isinstance(init, A.AsmBlock):
-            self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", init.span)
+            key = (var.uid, k)
+        if key not in self.shader_inits:
+            self.error("bad-shader", f"shader variable '{var.name}' is not initialised with 'compile ...'", e.span)
             return _FAILED
-        self.error("bad-shader", f"shader variable '{var.name}' is not initialised with 'compile ...'", e.span)
-        return _FAILED
+        result = self.shader_inits[key]
+        if result is _FAILED:
+            return _FAILED  # reported at the initialiser
+        if result[0].stage != stage:
+            self.error("bad-shader", f"'{var.name}' is a {STAGE_NAMES[result[0].stage]} shader, not a "
+                       f"{STAGE_NAMES[stage]} shader", e.span)
+            return _FAILED
+        return result
+
+    def shader_initialisers(self, var: ir.Variable, init) -> None:
+        """Compiles a shader variable's initialiser once, whether or not a pass uses it (as fxc does)."""
+        element = var.type.element if isinstance(var.type, T.Array) else var.type
+        stage = T.SHADER_KINDS[element.kind]
+        items = list(enumerate(init.items)) if isinstance(init, A.InitList) else [(None, init)]
+        for k, item in items:
+            if isinstance(item, A.Compile):
+                result = self.compile(stage, item.profile, item.entry, item.args, item.span)
+            elif isinstance(item, A.Call):  # CompileShader(vs_4_0, VS()), ConstructGSWithSO(...)
+                result = self.shader_value(stage, item)
+            else:
+                result = _FAILED  # asm blocks and values that are no shader: reported by the checker
+            self.shader_inits[(var.uid, k)] = result
+            if result is not _FAILED:
+                self.entries.check_shader(*result, f"shader variable '{var.name}'")
 
     def compile(self, stage: str, profile: str, entry: str, args, span):
         """(ShaderBinding, the entry's FunctionDecl), or _FAILED after an error."""
