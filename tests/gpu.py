@@ -77,9 +77,11 @@ def has_gl_spirv() -> bool:
 
 
 def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None = None,
-                 entries=(b"main", b"main")) -> np.ndarray:
+                 entries=(b"main", b"main"), locations=(0, 1), textures=(), ubo_vs: bytes | None = None) -> np.ndarray:
     """Like render_quad, for SPIR-V modules loaded through GL_ARB_gl_spirv; the quad's POSITION is
-    attribute 0 and TEXCOORD0 attribute 1; `ubo` holds the std140 uniform block (binding 0)."""
+    attribute `locations[0]` and TEXCOORD0 attribute `locations[1]` (None: unused); `ubo` holds the
+    std140 uniform block (binding 0), `ubo_vs` a vertex-stage block at binding 1 when the stages'
+    blocks differ; `textures` are (unit, moderngl texture) pairs."""
     import ctypes
 
     GL = gl()
@@ -107,15 +109,20 @@ def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None 
     fbo.clear(0, 0, 0, 0)
     vbo = ctx.buffer(QUAD.tobytes())
     ubuf = ctx.buffer(ubo) if ubo else None
+    vbuf = ctx.buffer(ubo_vs) if ubo_vs else None
     vao = GL.glGenVertexArrays(1)
     GL.glBindVertexArray(vao)
     GL.glBindBuffer(GL.GL_ARRAY_BUFFER, vbo.glo)
-    GL.glEnableVertexAttribArray(0)
-    GL.glVertexAttribPointer(0, 4, GL.GL_FLOAT, False, 24, ctypes.c_void_p(0))
-    GL.glEnableVertexAttribArray(1)
-    GL.glVertexAttribPointer(1, 2, GL.GL_FLOAT, False, 24, ctypes.c_void_p(16))
+    for loc, offset, n in ((locations[0], 0, 4), (locations[1], 16, 2)):
+        if loc is not None:
+            GL.glEnableVertexAttribArray(loc)
+            GL.glVertexAttribPointer(loc, n, GL.GL_FLOAT, False, 24, ctypes.c_void_p(offset))
+    for unit, tex_obj in textures:
+        tex_obj.use(location=unit)
     if ubuf is not None:
         GL.glBindBufferBase(GL.GL_UNIFORM_BUFFER, 0, ubuf.glo)
+    if vbuf is not None:
+        GL.glBindBufferBase(GL.GL_UNIFORM_BUFFER, 1, vbuf.glo)
     GL.glUseProgram(prog)
     GL.glViewport(0, 0, *size)
     GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, 0, 4)
@@ -127,6 +134,6 @@ def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None 
     for sh in shaders:
         GL.glDeleteShader(sh)
     GL.glDeleteProgram(prog)
-    for o in (vbo, fbo, tex) + ((ubuf,) if ubuf else ()):
+    for o in (vbo, fbo, tex) + tuple(b for b in (ubuf, vbuf) if b):
         o.release()
     return data

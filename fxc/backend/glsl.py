@@ -33,6 +33,17 @@ VECTOR_COMPARE = {"<": "lessThan", ">": "greaterThan", "<=": "lessThanEqual", ">
 SWIZZLE = "xyzw"
 
 
+def _balanced(text: str) -> bool:
+    """True when text's parentheses pair up on their own (so "(a) + (b)" is not one group)."""
+    depth = 0
+    for c in text:
+        depth += c == "("
+        depth -= c == ")"
+        if depth < 0:
+            return False
+    return depth == 0
+
+
 class Unsupported(Exception):
     """A construct this back end cannot express; reported with its span."""
 
@@ -253,7 +264,7 @@ class Emitter:
                                  e.target if value_t == tt else ir.Convert(value_t, e.target), e.value)
             rhs = self.expr(combined, ASSIGN)
             if value_t != tt:
-                rhs = self.convert_text(rhs, value_t, tt)
+                rhs = self.convert_text(self.expr(combined, POSTFIX), value_t, tt)
             return f"{target} = {rhs}", ASSIGN
         return f"{target} {e.op} {self.expr(e.value, ASSIGN)}", ASSIGN
 
@@ -297,9 +308,12 @@ class Emitter:
             return self.e_Const(ir.Const(dst, convert(e.operand.value, src, dst)))
         if src == dst:
             return self._expr(e.operand)
-        return self.convert_text(self.expr(e.operand, ASSIGN), src, dst, e.operand), PRIMARY
+        return self.convert_text(self.expr(e.operand, POSTFIX), src, dst, e.operand), PRIMARY
 
     def convert_text(self, text: str, src: T.Type, dst: T.Type, operand: ir.Expr | None = None) -> str:
+        """text is at postfix precedence (components are selected with `.x` / `[0][0]`); where it
+        only becomes a constructor's argument its redundant parentheses are dropped."""
+        arg = text[1:-1] if text.startswith("(") and text.endswith(")") and _balanced(text[1:-1]) else text
         if isinstance(dst, (T.Struct, T.Array)):
             if T.is_scalarish(src):
                 return self.splat_aggregate(text, src, dst)
@@ -307,23 +321,22 @@ class Emitter:
                               operand.span if operand is not None else None)
         if isinstance(src, (T.Texture, T.Sampler)) or isinstance(dst, (T.Texture, T.Sampler)):
             return text
-        ss, ds = T.shape_of(src), T.shape_of(dst)
+        ss = T.shape_of(src)
         if T.is_scalarish(src):
             if isinstance(src, (T.Vector, T.Matrix)) and T.components(src) == 1 and ss:
-                text = f"{text}.x" if isinstance(src, T.Vector) else f"{text}[0][0]"
+                arg = f"{text}.x" if isinstance(src, T.Vector) else f"{text}[0][0]"
             if isinstance(dst, T.Matrix):
-                return f"{self.helper('splat_matrix', self.type(dst))}(float({text}))"
-            return f"{self.type(dst)}({text})"
+                return f"{self.helper('splat_matrix', self.type(dst))}(float({arg}))"
+            return f"{self.type(dst)}({arg})"
         if isinstance(dst, T.Scalar):
             first = f"{text}[0][0]" if isinstance(src, T.Matrix) else f"{text}.x"
             return first if src.kind == dst.kind else f"{self.type(dst)}({first})"
         if isinstance(src, T.Vector) and isinstance(dst, T.Vector):
             if dst.size < src.size:
-                text = f"{text}.{SWIZZLE[:dst.size]}" if dst.size > 1 else f"{text}.x"
-            return text if src.kind == dst.kind else f"{self.type(dst)}({text})"
-        if isinstance(src, T.Matrix) and isinstance(dst, T.Matrix):
-            return f"{self.type(dst)}({text})"
-        return f"{self.type(dst)}({text})"
+                part = f"{text}.{SWIZZLE[:dst.size]}" if dst.size > 1 else f"{text}.x"
+                return part if src.kind == dst.kind else f"{self.type(dst)}({part})"
+            return text if src.kind == dst.kind else f"{self.type(dst)}({arg})"
+        return f"{self.type(dst)}({arg})"
 
     def splat_aggregate(self, text: str, src: T.Type, dst: T.Type) -> str:
         def build(t: T.Type) -> str:
@@ -338,7 +351,7 @@ class Emitter:
         t = e.type
         if isinstance(t, (T.Scalar, T.Vector, T.Matrix)):
             if isinstance(t, T.Scalar):
-                return self.convert_text(self.expr(e.args[0], ASSIGN), e.args[0].type, t), PRIMARY
+                return self.convert_text(self.expr(e.args[0], POSTFIX), e.args[0].type, t), PRIMARY
             if isinstance(t, T.Matrix) and any(isinstance(a.type, T.Matrix) for a in e.args) and len(e.args) > 1:
                 raise Unsupported("building a matrix from a matrix and other values is not supported", e.span)
             return f"{self.type(t)}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
@@ -359,7 +372,7 @@ class Emitter:
         for x in leaves:
             n = T.components(x.type)
             if n == 1:
-                comps.append(self.convert_text(self.expr(x, ASSIGN), x.type, T.Scalar(x.type.kind)))
+                comps.append(self.convert_text(self.expr(x, POSTFIX), x.type, T.Scalar(x.type.kind)))
                 continue
             if not isinstance(x, (ir.VarRef, ir.Const, ir.Swizzle, ir.FieldRef, ir.Index)):
                 raise Unsupported("this initialiser list splits a computed value across elements; "
@@ -403,19 +416,20 @@ class Emitter:
     # ------------------------------------------------------------------ intrinsics
 
     def intrinsic(self, name: str, args, e) -> str:
-        a = [self.expr(x, ASSIGN) for x in args]
+        a = [self.expr(x, ASSIGN) for x in args]      # as call arguments
+        p = [self.expr(x, POSTFIX) for x in args]     # as operands of operators and swizzles
         if name == "mul":
-            return self.mul(args, a)
+            return self.mul(args, p)
         if name.startswith("tex"):
-            return self.tex(name, args, a, e)
+            return self.tex(name, args, a, p, e)
         template = intrinsics.GLSL.get(name)
         if template is None:
             raise Unsupported(f"'{name}' is not supported by the GLSL back end", e.span)
         if not template.startswith("@"):
-            return template.format(*a)
-        return self.intrinsic_helper(template[1:], args, a, e)
+            return template.format(*a, **{f"p{k}": v for k, v in enumerate(p)})
+        return self.intrinsic_helper(template[1:], args, a, e, p)
 
-    def intrinsic_helper(self, h: str, args, a, e) -> str:
+    def intrinsic_helper(self, h: str, args, a, e, p) -> str:
         t0 = self.type(args[0].type) if args else ""
         scalar0 = bool(args) and T.is_scalarish(args[0].type)
         if h in ("all", "any"):
@@ -428,7 +442,7 @@ class Emitter:
         if h == "dot":
             kind = T.kind_of(args[0].type)
             if kind.is_float or scalar0:
-                return f"dot({a[0]}, {a[1]})" if not scalar0 else f"({a[0]} * {a[1]})"
+                return f"dot({a[0]}, {a[1]})" if not scalar0 else f"({p[0]} * {p[1]})"
             return f"{self.helper('dot', t0, self.scalar(kind))}({a[0]}, {a[1]})"
         if h.startswith(("ddx_", "ddy_")):
             base = "dFdx" if h.startswith("ddx") else "dFdy"
@@ -494,7 +508,7 @@ class Emitter:
             return self.var_name(root.var) + index
         raise Unsupported("this sampler expression is not supported by the GLSL back end", x.span)
 
-    def tex(self, name: str, args, a, e) -> str:
+    def tex(self, name: str, args, a, p, e) -> str:
         s = self.sampler_ref(args[0])
         base = name.rstrip("0123456789")
         for suffix in ("bias", "grad", "lod", "proj"):
@@ -509,12 +523,12 @@ class Emitter:
         if kind == "":
             return f"texture({s}, {a[1]})"
         if kind == "lod":
-            return f"textureLod({s}, {a[1]}.{sw}, {a[1]}.w)"
+            return f"textureLod({s}, {p[1]}.{sw}, {p[1]}.w)"
         if kind == "bias":
-            return f"texture({s}, {a[1]}.{sw}, {a[1]}.w)"
+            return f"texture({s}, {p[1]}.{sw}, {p[1]}.w)"
         if kind == "proj":
             if name.startswith("texCUBE"):
-                return f"texture({s}, {a[1]}.xyz / {a[1]}.w)"
+                return f"texture({s}, {p[1]}.xyz / {p[1]}.w)"
             return f"textureProj({s}, {a[1]})"
         return f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
 
@@ -548,7 +562,7 @@ class Emitter:
             return f"textureLod({s}, {coord}, 0.0)" if name == "SampleCmpLevelZero" else f"texture({s}, {coord})"
         if name == "Load":
             n = T.components(e.args[0].type)
-            loc = a[0]
+            loc = self.expr(e.args[0], POSTFIX)
             if n == 1:
                 return f"texelFetch({s}, {loc})"
             coord = f"{loc}.{SWIZZLE[:n - 1]}" if n > 2 else f"{loc}.x"

@@ -625,7 +625,8 @@ CONSTANT_FOLD.update({
 
 
 # --------------------------------------------------------------------------- GLSL lowering
-# How each row is written in GLSL.  A template's {0}, {1}, ... are the (converted) arguments;
+# How each row is written in GLSL.  A template's {0}, {1}, ... are the (converted) arguments as
+# call arguments, {p0}, {p1}, ... the same parenthesised for use as operands;
 # "@name" is a helper the emitter writes once per type (sign-correct fmod and friends, in
 # fxc/backend/helpers.py); names missing here are handled by the emitter's special cases
 # (mul, the tex* family, texture methods, stream methods).
@@ -637,19 +638,19 @@ GLSL: dict[str, str] = {
     "log10": "(log2({0}) * 0.30102999566398120)", "sqrt": "sqrt({0})", "rsqrt": "inversesqrt({0})",
     "ceil": "ceil({0})", "floor": "floor({0})", "frac": "fract({0})", "round": "roundEven({0})",
     "trunc": "trunc({0})", "degrees": "degrees({0})", "radians": "radians({0})",
-    "saturate": "clamp({0}, 0.0, 1.0)", "rcp": "(1.0 / {0})", "all": "@all", "any": "@any",
+    "saturate": "clamp({0}, 0.0, 1.0)", "rcp": "(1.0 / {p0})", "all": "@all", "any": "@any",
     "atan2": "atan({0}, {1})", "clamp": "clamp({0}, {1}, {2})", "clip": "@clip", "cross": "cross({0}, {1})",
     "ddx": "dFdx({0})", "ddy": "dFdy({0})", "fwidth": "fwidth({0})",
     "ddx_coarse": "@ddx_coarse", "ddx_fine": "@ddx_fine", "ddy_coarse": "@ddy_coarse", "ddy_fine": "@ddy_fine",
     "determinant": "determinant({0})", "distance": "distance({0}, {1})", "dot": "@dot",
-    "faceforward": "(-({0}) * sign(dot({1}, {2})))", "fmod": "@fmod", "frexp": "@frexp",
-    "isfinite": "@isfinite", "isinf": "isinf({0})", "isnan": "isnan({0})", "ldexp": "({0} * exp2({1}))",
-    "length": "length({0})", "lerp": "mix({0}, {1}, {2})", "lit": "@lit", "mad": "({0} * {1} + {2})",
+    "faceforward": "(-{p0} * sign(dot({1}, {2})))", "fmod": "@fmod", "frexp": "@frexp",
+    "isfinite": "@isfinite", "isinf": "isinf({0})", "isnan": "isnan({0})", "ldexp": "({p0} * exp2({1}))",
+    "length": "length({0})", "lerp": "mix({0}, {1}, {2})", "lit": "@lit", "mad": "({p0} * {p1} + {p2})",
     "max": "max({0}, {1})", "min": "min({0}, {1})", "modf": "@modf", "normalize": "normalize({0})",
     "pow": "pow({0}, {1})", "reflect": "reflect({0}, {1})", "refract": "refract({0}, {1}, {2})",
     "sign": "@sign", "sincos": "@sincos", "smoothstep": "smoothstep({0}, {1}, {2})", "step": "step({0}, {1})",
     "transpose": "transpose({0})", "asfloat": "@asfloat", "asint": "@asint", "asuint": "@asuint",
     "countbits": "@countbits", "firstbithigh": "@firstbithigh", "firstbitlow": "@firstbitlow",
     "reversebits": "@reversebits", "f16tof32": "@f16tof32", "f32tof16": "@f32tof16",
-    "D3DCOLORtoUBYTE4": "ivec4({0}.zyxw * 255.001953)",
+    "D3DCOLORtoUBYTE4": "ivec4({p0}.zyxw * 255.001953)",
 }
