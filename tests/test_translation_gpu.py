@@ -126,3 +126,15 @@ def test_switch_with_fallthrough():
             " switch (k) { case 0: r = 10; break; case 1: r += 1; case 2: r += 2; break; default: r = -1; }"
             " return float4(r, 0, 0, 1);")
     assert value(body)[0] == 3.0
+
+
+def test_operands_keep_their_grouping():
+    # regressions: mul's operands, swizzled conversions and ldexp/rcp/mad operands are expressions
+    m = np.array([[1, 2, 0, 0], [0, 1, 3, 0], [0, 0, 1, 4], [1, 0, 0, 1]], "f4")
+    a, b = np.array([0.5, 1.5, 2.5, 1], "f4"), np.array([0.25, 0.5, 0.75, 0], "f4")
+    u = {"M": tuple(m.flatten()), "a": tuple(a), "b": tuple(b)}
+    got = value("return mul(a - b, M);", "float4x4 M; float4 a; float4 b;", u)
+    assert np.allclose(got, (a - b) @ m)
+    got = value("float3 t = a + b; float2 s = (float2)(a * b) + t.xy; return float4(s, rcp(a.x + b.x), ldexp(a.y - b.y, 2));",
+                "float4 a; float4 b;", u)
+    assert np.allclose(got, [(a * b)[0] + (a + b)[0], (a * b)[1] + (a + b)[1], 1 / (a[0] + b[0]), (a[1] - b[1]) * 4])
