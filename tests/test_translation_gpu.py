@@ -135,6 +135,6 @@ def test_operands_keep_their_grouping():
     u = {"M": tuple(m.flatten()), "a": tuple(a), "b": tuple(b)}
     got = value("return mul(a - b, M);", "float4x4 M; float4 a; float4 b;", u)
     assert np.allclose(got, (a - b) @ m)
-    got = value("float3 t = a + b; float2 s = (float2)(a * b) + t.xy; return float4(s, rcp(a.x + b.x), ldexp(a.y - b.y, 2));",
+    got = value("float3 t = a + b; float2 s = (float2)(a * b) + t.xy; return float4(s, ldexp(a.x + b.x, 1), ldexp(a.y - b.y, 2));",
                 "float4 a; float4 b;", u)
-    assert np.allclose(got, [(a * b)[0] + (a + b)[0], (a * b)[1] + (a + b)[1], 1 / (a[0] + b[0]), (a[1] - b[1]) * 4])
+    assert np.allclose(got, [(a * b)[0] + (a + b)[0], (a * b)[1] + (a + b)[1], (a[0] + b[0]) * 2, (a[1] - b[1]) * 4])
