@@ -15,7 +15,13 @@ def context():
 
 
 def link(vertex: str, fragment: str):
-    """Compiles and links with the driver; moderngl raises with the driver's log on failure."""
+    """Compiles and links with the driver (moderngl raises with the driver's log on failure),
+    after glslangValidator accepts both stages: every shader a test runs is validated too."""
+    from fxc.backend import spirv
+
+    for source, stage in ((vertex, "vs"), (fragment, "ps")):
+        ok, log = spirv.check_glsl(source, stage)
+        assert ok, f"glslangValidator rejects the {stage} shader:\n{log}\n{source}"
     return context().program(vertex_shader=vertex, fragment_shader=fragment)
 
 

@@ -42,7 +42,7 @@ def test_every_demo_pass_links_on_the_gl_driver(path):
         prog.release()
 
 
-@pytest.mark.parametrize("path", EFFECTS[:6], ids=[p.stem for p in EFFECTS[:6]])
+@pytest.mark.parametrize("path", EFFECTS, ids=[p.stem for p in EFFECTS])
 def test_spirv_modules_pass_spirv_val(path):
     r = compile_file(str(path), "spirv")
     assert r.ok, render_all(r.diags)

@@ -96,6 +96,8 @@ def test_spirv_renders_like_glsl330(name, decls, body, values):
     for stage, text in cp450.sources.items():
         module, log = spirv.compile_glsl(text, stage, target_env="opengl")
         assert module is not None, log
+        ok, log = spirv.validate(module)
+        assert ok, log
         modules[stage] = module
     uniforms = g450.reflection()["techniques"][0]["passes"][0]["uniforms"]
     got = render_spirv(modules["vs"], modules["ps"], (4, 4), std140_block(uniforms, values) if uniforms else None)
