@@ -159,7 +159,7 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
         for p in t.passes:
             if pass_name is not None and p.name != pass_name:
                 continue
-            programs = lower_pass(checked.module, checked.effect, t, p, checked.diags)
+            programs = lower_pass(checked.module, checked.effect, t, p)
             sources = {}
             for stage, prog in programs.items():
                 src = emit_stage(prog, dialect, checked.diags)

@@ -22,7 +22,7 @@ from fxc.backend.spirv import find_tool
 from fxc.diagnostics import render_all
 from fxc.pipeline import compile_source
 from gpu import has_gl_spirv, render_quad, render_spirv
-from test_spirv_execution import CASES as SPIRV_CASES, moderngl_uniforms, source
+from test_spirv_execution import CASES as SPIRV_CASES, moderngl_uniforms, source, std140_block
 from test_translation_gpu import SCALAR_CASES, VECTOR_CASES, VECTOR_INPUTS
 
 pytestmark = pytest.mark.skipif(not has_gl_spirv(), reason="the GL driver has no GL_ARB_gl_spirv")
@@ -83,16 +83,9 @@ def glslang_modules(decls: str, body: str) -> tuple[bytes, bytes, dict[str, int]
 
 
 def global_block(offsets: dict[str, int], values: dict) -> bytes:
-    buf = bytearray(max(offsets.values(), default=0) + 256)
-    for name, off in offsets.items():
-        v = np.asarray(values[name])
-        if v.ndim == 2:  # row_major: each HLSL row one 16-byte register
-            for r, row in enumerate(v):
-                buf[off + 16 * r: off + 16 * r + 4 * len(row)] = row.astype("f4").tobytes()
-        else:
-            packed = v.astype("i4" if v.dtype.kind == "i" else "f4").tobytes()
-            buf[off: off + len(packed)] = packed
-    return bytes(buf)
+    """glslang's $Global block: row_major matrices and arrays of vectors take 16 bytes a row,
+    as in std140, so the same packing serves."""
+    return std140_block([{"parameter": n, "offset": o, "array_size": None} for n, o in offsets.items()], values)
 
 
 @pytest.mark.parametrize("name,decls,body,values", [

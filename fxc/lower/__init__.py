@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ..diagnostics import Diagnostics
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
 from .collect import reachable_functions, structs_in_order, types_used, used_globals
@@ -36,7 +35,7 @@ def _alpha_test(p: Pass):
     return (func, ref)
 
 
-def lower_stage(module: ir.Module, effect: Effect, binding, diags: Diagnostics,
+def lower_stage(module: ir.Module, effect: Effect, binding,
                 vs_outputs: dict | None = None, p: Pass | None = None) -> StageProgram:
     globals_by_name = {g.var.name: g.var for g in module.globals}
     entry = specialise(module, binding, globals_by_name)
@@ -51,28 +50,27 @@ def lower_stage(module: ir.Module, effect: Effect, binding, diags: Diagnostics,
     prog = StageProgram(binding.stage, binding.profile, entry, functions, uniforms, statics, consts,
                         structs, samplers)
     if binding.stage == "vs":
-        prog.inputs_by_param, prog.outputs_by_param = vertex_interface(entry, diags)
+        prog.inputs_by_param, prog.outputs_by_param = vertex_interface(entry)
     else:
-        prog.inputs_by_param, prog.outputs_by_param = pixel_interface(entry, vs_outputs or {}, diags)
+        prog.inputs_by_param, prog.outputs_by_param = pixel_interface(entry, vs_outputs or {})
         if p is not None:
             prog.alpha_test = _alpha_test(p)
     return prog
 
 
-def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass,
-               diags: Diagnostics) -> dict[str, StageProgram]:
+def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass) -> dict[str, StageProgram]:
     programs: dict[str, StageProgram] = {}
     vs = p.shader("vs")
     vs_outputs = {}
     if vs is not None:
-        programs["vs"] = lower_stage(module, effect, vs, diags)
+        programs["vs"] = lower_stage(module, effect, vs)
         for accs in programs["vs"].outputs_by_param.values():
             for a in accs:
                 if a.var is not None:
                     vs_outputs[a.semantic] = a.var
     ps = p.shader("ps")
     if ps is not None:
-        programs["ps"] = lower_stage(module, effect, ps, diags, vs_outputs, p)
+        programs["ps"] = lower_stage(module, effect, ps, vs_outputs, p)
     _share_layout(module, programs)
     return programs
 

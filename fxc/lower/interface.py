@@ -8,7 +8,6 @@ components its HLSL type has.  Fragment outputs COLORn / SV_Targetn get location
 
 from __future__ import annotations
 
-from ..diagnostics import Diagnostics
 from ..semantic import ir, semantics
 from ..semantic import types as T
 from .program import Access, InterfaceVar
@@ -43,7 +42,7 @@ def _interp(t: T.Type, modifiers) -> str | None:
     return next((_INTERP[m] for m in modifiers if m in _INTERP), None)
 
 
-def vertex_interface(entry: ir.Function, diags: Diagnostics):
+def vertex_interface(entry: ir.Function):
     inputs: dict = {}
     outputs: dict = {}
     location = 0
@@ -84,7 +83,7 @@ def _vertex_outputs(parts, varyings) -> list[Access]:
     return accs
 
 
-def pixel_interface(entry: ir.Function, vs_outputs: dict, diags: Diagnostics):
+def pixel_interface(entry: ir.Function, vs_outputs: dict):
     """vs_outputs: the paired vertex shader's outputs (semantic -> InterfaceVar), for types."""
     inputs: dict = {}
     outputs: dict = {}

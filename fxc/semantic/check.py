@@ -520,16 +520,21 @@ class Checker:
     def block(self, b: A.Block, new_scope: bool = True) -> ir.Block | None:
         if new_scope:
             self.scope = Scope(self.scope)
+        out = self.stmts(b.stmts)
+        if new_scope:
+            self.scope = self.scope.parent
+        return ir.Block(out, span=b.span)
+
+    def stmts(self, stmts) -> tuple[ir.Stmt, ...]:
+        """Checked statements in order (a declaration of several variables gives several)."""
         out = []
-        for s in b.stmts:
+        for s in stmts:
             x = self.stmt(s)
             if isinstance(x, tuple):
                 out.extend(x)
             elif x is not None:
                 out.append(x)
-        if new_scope:
-            self.scope = self.scope.parent
-        return ir.Block(tuple(out), span=b.span)
+        return tuple(out)
 
     def stmt(self, s: A.Stmt):
         method = getattr(self, "stmt_" + type(s).__name__)
@@ -699,14 +704,7 @@ class Checker:
                            Note("the first is here", seen[None]))
             else:
                 seen[None] = c.span
-            body = []
-            for st in c.body:
-                y = self.stmt(st)
-                if isinstance(y, tuple):
-                    body.extend(y)
-                elif y is not None:
-                    body.append(y)
-            cases.append(ir.Case(value, tuple(body), span=c.span))
+            cases.append(ir.Case(value, self.stmts(c.body), span=c.span))
         self.scope = self.scope.parent
         self.fn.switch_depth -= 1
         return ir.Switch(x, tuple(cases), self._attrs(s.attributes), span=s.span)
