@@ -58,6 +58,11 @@ def cmd_check(args) -> int:
             sys.stderr.write(f"fxc: error: cannot read '{path}': {e.strerror or e}\n")
             status = max(status, EXIT_USAGE)
             continue
+        except Exception as e:  # a bug in fxc: name the input, go on with the others
+            sys.stderr.write(f"{path}: internal error: {type(e).__name__}: {e}\n"
+                             "This is a bug in fxc; please report it with this input.\n")
+            status = max(status, EXIT_INTERNAL)
+            continue
         everything += result.diags.items
         if not result.ok:
             status = max(status, EXIT_ERRORS)
@@ -155,6 +160,28 @@ def _compile_plain(args, options) -> int:
     return EXIT_OK
 
 
+def cmd_conformance(args) -> int:
+    """Runs the conformance suite on the current GL driver; prints (and writes) the table."""
+    from .conformance import report
+    from .conformance.gl import RenderError
+    from .conformance.runner import run
+
+    try:
+        runner, results = run(args.target, args.area or None)
+    except (RenderError, OSError, FileNotFoundError) as e:
+        sys.stderr.write(f"fxc: error: cannot run the conformance suite: {e}\n")
+        return EXIT_USAGE
+    summary = report.summarize(results, args.target, runner.mode)
+    sys.stdout.write(report.text(summary))
+    if args.report:
+        try:
+            report.write(summary, args.report)
+        except OSError as e:
+            sys.stderr.write(f"fxc: error: cannot write '{args.report}': {e.strerror or e}\n")
+            return EXIT_USAGE
+    return EXIT_OK if summary["total"]["failed"] == 0 else EXIT_ERRORS
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _ArgumentParser(prog="fxc", description="Compile and run Direct3D / FX Composer effect files.")
     from . import __version__
@@ -176,6 +203,14 @@ def build_parser() -> argparse.ArgumentParser:
     comp.add_argument("-T", dest="profile", metavar="PROFILE", help="plain-shader mode: vs_3_0, ps_3_0, ...")
     _add_frontend_options(comp)
     comp.set_defaults(run=cmd_compile)
+    from .conformance import AREAS
+
+    conf = sub.add_parser("conformance", help="run the conformance suite on this GL driver and print its table")
+    conf.add_argument("--target", choices=("glsl330", "es300", "glsl450", "spirv"), default="glsl330")
+    conf.add_argument("--area", action="append", choices=AREAS, metavar="A",
+                      help=f"only this area (repeatable): {', '.join(AREAS)}")
+    conf.add_argument("--report", metavar="FILE", help="also write the table: FILE.json or FILE.md")
+    conf.set_defaults(run=cmd_conformance)
     return p
 
 
