@@ -25,7 +25,7 @@ def test_geometry_meshes_have_every_stream_and_a_tangent_frame(name):
 
 
 @pytest.mark.parametrize("name", GEOMETRY)
-def test_triangles_are_counter_clockwise_seen_from_outside(name):
+def test_triangles_are_clockwise_seen_from_outside(name):
     m = meshes.mesh(name)
     p, n = m.streams["POSITION0"], m.streams["NORMAL0"]
     tri = m.indices.reshape(-1, 3)
@@ -33,7 +33,7 @@ def test_triangles_are_counter_clockwise_seen_from_outside(name):
     area = np.linalg.norm(face, axis=1)
     real = area > 1e-9  # the sphere's poles have degenerate triangles
     facing = np.sum(face[real] * n[tri[real, 0]], axis=1)
-    assert (facing > 0).all()
+    assert (facing < 0).all()  # Direct3D's front faces
 
 
 @pytest.mark.parametrize("name", GEOMETRY)

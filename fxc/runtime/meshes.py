@@ -5,7 +5,9 @@ Each mesh holds its vertex streams by semantic (POSITION, NORMAL, TEXCOORD0, TAN
 COLOR) so effects bind by semantic.  Geometry meshes carry OpenGL-style texture coordinates
 (v = 0 at the bottom of the image), which the NVIDIA library flips with FLIP_TEXTURE_Y
 (reference/DXSAS.md); TANGENT is dP/du and BINORMAL dP/dv, both orthogonalised against the
-normal.  Triangles are counter-clockwise seen from outside in a right-handed frame.
+normal.  Triangles are clockwise seen from outside (in the right-handed frame of the runtime's
+camera), Direct3D's front faces, so `CullMode = CCW` (the default) keeps them; OBJ files, whose
+faces are counter-clockwise, are turned round on loading.
 """
 
 from __future__ import annotations
@@ -31,14 +33,15 @@ class Mesh:
 
 def _finish(name: str, pos, nrm, uv, idx) -> Mesh:
     pos, nrm, uv = (np.asarray(a, "f4") for a in (pos, nrm, uv))
-    idx = np.asarray(idx, "u4").reshape(-1)
+    idx = np.asarray(idx, "u4").reshape(-1, 3)[:, [0, 2, 1]].reshape(-1)  # to clockwise
     tangent, binormal = compute_tangents(pos, nrm, uv, idx)
     return Mesh(name, {"POSITION0": pos, "NORMAL0": nrm, "TEXCOORD0": uv, "TANGENT0": tangent,
                        "BINORMAL0": binormal}, idx)
 
 
 def _grid_indices(rows: int, cols: int) -> np.ndarray:
-    """Two triangles per cell of a (rows+1) x (cols+1) vertex grid, counter-clockwise."""
+    """Two triangles per cell of a (rows+1) x (cols+1) vertex grid, counter-clockwise (turned
+    clockwise by _finish, like every mesh)."""
     r, c = np.meshgrid(np.arange(rows), np.arange(cols), indexing="ij")
     a = (r * (cols + 1) + c).reshape(-1)
     b, d = a + 1, a + cols + 1

@@ -1,0 +1,104 @@
+"""The runtime renders techniques as Direct3D would show them: SAS matrices, states, textures by
+ResourceName with the top-left texel at (0,0), culling as D3D culls, stand-ins for missing files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from fxc.cli import main
+from fxc.runtime.runner import EffectRunner, RenderError, render
+
+ROOT = Path(__file__).resolve().parents[1]
+CLEAR = (51, 51, 64, 255)  # the runtime's background, 0.2 / 0.2 / 0.25
+
+FLAT = """
+float4x4 WVP : WorldViewProjection;
+float4 Color = {1, 0.5, 0, 1};
+float4 VS(float4 p : POSITION) : POSITION { return mul(p, WVP); }
+float4 PS() : COLOR { return Color; }
+technique T { pass P { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); STATES } }
+"""
+
+
+def flat_effect(tmp_path, states: str) -> str:
+    path = tmp_path / "flat.fx"
+    path.write_text(FLAT.replace("STATES", states))
+    return str(path)
+
+
+def test_lit_sphere_is_drawn_over_the_background():
+    img = render(str(ROOT / "effects" / "per_pixel_lighting.fx"), "PerPixelPhong", size=(64, 64))
+    assert img.shape == (64, 64, 4) and img.dtype == np.uint8
+    assert tuple(img[0, 0]) == CLEAR and tuple(img[63, 63]) == CLEAR
+    assert tuple(img[32, 32]) != CLEAR
+    assert img[..., :3].std() > 10
+
+
+@pytest.mark.parametrize("cull,drawn", [("CCW", True), ("None", True), ("CW", False)])
+def test_cull_mode_culls_what_direct3d_culls(tmp_path, cull, drawn):
+    # the plane faces the camera (+Y, seen from above): a Direct3D front face, clockwise on screen
+    img = render(flat_effect(tmp_path, f"CullMode = {cull};"), size=(32, 32), mesh="plane")
+    centre = tuple(img[16, 16])
+    assert (centre == (255, 128, 0, 255)) == drawn, centre
+
+
+def test_blending_mixes_with_what_is_there(tmp_path):
+    states = "AlphaBlendEnable = true; SrcBlend = SrcAlpha; DestBlend = InvSrcAlpha;"
+    runner = EffectRunner(flat_effect(tmp_path, states), size=(16, 16), mesh="quad")
+    img = runner.render(params={"Color": (1.0, 0.0, 0.0, 0.5)}).image
+    runner.release()
+    assert np.allclose(img[8, 8, :3], [0.5 * 255 + 0.5 * 51, 0.5 * 51, 0.5 * 64], atol=1.5)
+
+
+QUAD_TEXTURE = """
+texture Tex < string ResourceName = "NAME"; >;
+sampler2D S = sampler_state { Texture = <Tex>; MinFilter = Point; MagFilter = Point; MipFilter = None;
+                              AddressU = Clamp; AddressV = Clamp; };
+struct V { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+V VS(float4 p : POSITION, float2 uv : TEXCOORD0) { V o; o.pos = p; o.uv = uv; return o; }
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex2D(S, uv); }
+technique T < string Script = "Pass=P;"; >
+{ pass P < string Script = "Draw=Buffer;"; > { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }
+"""
+
+
+def test_draw_buffer_shows_the_texture_top_left_at_the_top_left(tmp_path):
+    quadrants = np.array([[[255, 0, 0, 255], [0, 255, 0, 255]],
+                          [[0, 0, 255, 255], [255, 255, 255, 255]]], "u1")  # row 0 is the top
+    Image.fromarray(quadrants, "RGBA").save(tmp_path / "q.png")
+    (tmp_path / "q.fx").write_text(QUAD_TEXTURE.replace("NAME", "q.png"))
+    img = render(str(tmp_path / "q.fx"), size=(8, 8))
+    assert tuple(img[0, 0]) == (255, 0, 0, 255)      # top-left
+    assert tuple(img[0, 7]) == (0, 255, 0, 255)      # top-right
+    assert tuple(img[7, 0]) == (0, 0, 255, 255)      # bottom-left
+    assert tuple(img[7, 7]) == (255, 255, 255, 255)  # bottom-right
+
+
+def test_missing_texture_renders_a_stand_in_with_a_warning(tmp_path):
+    (tmp_path / "q.fx").write_text(QUAD_TEXTURE.replace("NAME", "nowhere.png"))
+    runner = EffectRunner(str(tmp_path / "q.fx"), size=(8, 8))
+    frame = runner.render()
+    runner.release()
+    assert set(map(tuple, frame.image.reshape(-1, 4))) <= {(255, 0, 255, 255), (0, 0, 0, 255)}
+    assert len(frame.warnings) == 1 and frame.warnings[0].startswith("texture 'Tex': cannot load 'nowhere.png'")
+
+
+def test_scripts_the_runtime_cannot_run_are_errors_not_wrong_pictures():
+    runner = EffectRunner(str(ROOT / "effects" / "bloom.fx"), size=(16, 16))
+    with pytest.raises(RenderError, match="the Script command 'RenderColorTarget' is not run by this runtime yet"):
+        runner.render("Bloom")
+    runner.release()
+
+
+def test_render_cli_writes_a_png_and_checks_set(tmp_path, capsys):
+    out = tmp_path / "marble.png"
+    effect = str(ROOT / "effects" / "procedural_marble.fx")
+    assert main(["render", effect, "--size", "48x32", "--set", "NoiseScale=3", "-o", str(out)]) == 0
+    assert Image.open(out).size == (48, 32)
+    assert main(["render", effect, "--set", "Nope=1", "-o", str(out)]) == 2
+    assert "no parameter 'Nope'" in capsys.readouterr().err
+    assert main(["render", effect, "--size", "big", "-o", str(out)]) == 2
