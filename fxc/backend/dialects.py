@@ -14,7 +14,10 @@ class Dialect:
     scalar_swizzle: bool = False    # `f.xxx` on a scalar
     uniform_block: bool = False     # uniforms live in one std140 block (Vulkan)
     explicit_bindings: bool = False # layout(set, binding) on samplers, locations on varyings
-    gpu_shader5: str | None = None  # how to get bitCount & co: None built in, an extension name, or "" none
+    # how to get a feature: None built in, an extension's name, or "" not available
+    gpu_shader5: str | None = None  # bitCount & co, frexp
+    packing: str | None = None      # packHalf2x16 / unpackHalf2x16
+    texture_gather: str | None = None
     texture_query_levels: bool = False
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
@@ -23,8 +26,9 @@ class Dialect:
 
 
 DIALECTS = {
-    "glsl330": Dialect("glsl330", "#version 330 core", gpu_shader5="GL_ARB_gpu_shader5"),
-    "es300": Dialect("es300", "#version 300 es", es=True, gpu_shader5=""),
+    "glsl330": Dialect("glsl330", "#version 330 core", gpu_shader5="GL_ARB_gpu_shader5",
+                       packing="GL_ARB_shading_language_packing", texture_gather="GL_ARB_texture_gather"),
+    "es300": Dialect("es300", "#version 300 es", es=True, gpu_shader5="", texture_gather=""),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, texture_query_levels=True, derivative_control=True,
                        mix_select_any=True, vertex_id="gl_VertexIndex", instance_id="gl_InstanceIndex"),

@@ -426,6 +426,15 @@ class Emitter:
         if template is None:
             raise Unsupported(f"'{name}' is not supported by the GLSL back end", e.span)
         if not template.startswith("@"):
+            componentwise = any(spec.endswith(":A") for _, spec in e.resolved.intrinsic.generics)
+            if componentwise and isinstance(e.type, T.Matrix) and any(isinstance(x.type, T.Matrix) for x in args):
+                # GLSL's built-ins take vectors: apply the template row by row (GLSL column by column)
+                rows = []
+                for k in range(e.type.rows):
+                    ak = [f"{pk}[{k}]" if isinstance(x.type, T.Matrix) else ak_
+                          for x, ak_, pk in zip(args, a, p)]
+                    rows.append(template.format(*ak, **{f"p{j}": v for j, v in enumerate(ak)}))
+                return f"{self.type(e.type)}({', '.join(rows)})"
             return template.format(*a, **{f"p{k}": v for k, v in enumerate(p)})
         return self.intrinsic_helper(template[1:], args, a, e, p)
 
@@ -437,6 +446,8 @@ class Emitter:
                 return f"bool({a[0]})"
             bt = "bvec" + str(T.components(args[0].type))
             return f"{h}({bt}({a[0]}))"
+        if h == "frexp":
+            self.need(self.d.gpu_shader5, e, "frexp")
         if h in ("fmod", "clip", "sincos", "modf", "frexp", "lit", "isfinite", "sign"):
             return f"{self.helper(h, t0)}({', '.join(a)})"
         if h == "dot":
@@ -469,17 +480,21 @@ class Emitter:
         if h in ("f16tof32", "f32tof16"):
             if not scalar0:
                 raise Unsupported(f"vector '{h}' is not supported by the GLSL back end", e.span)
+            self.need(self.d.packing, e, h)
             if h == "f16tof32":
                 return f"unpackHalf2x16({a[0]}).x"
             return f"packHalf2x16(vec2({a[0]}, 0.0))"
         raise Unsupported(f"'{h}' is not supported by the GLSL back end", e.span)
 
     def need_gpu_shader5(self, e) -> None:
-        ext = self.d.gpu_shader5
-        if ext == "":
-            raise Unsupported(f"'{e.name}' needs bit operations that {self.d.name} does not have", e.span)
-        if ext:
-            self.extensions.add(ext)
+        self.need(self.d.gpu_shader5, e, "bit operations")
+
+    def need(self, feature: str | None, e, what: str) -> None:
+        """A dialect feature: built in (None), an extension to enable, or missing ("")."""
+        if feature == "":
+            raise Unsupported(f"'{e.name}' needs {what}, which {self.d.name} does not have", e.span)
+        if feature:
+            self.extensions.add(feature)
 
     def mul(self, args, a) -> str:
         at, bt = args[0].type, args[1].type
@@ -533,6 +548,13 @@ class Emitter:
         return f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
 
     def method(self, e: ir.MethodCall) -> str:
+        text = self.texture_method(e)
+        n = T.components(e.type)
+        if e.name in ("Sample", "SampleLevel", "SampleBias", "SampleGrad", "Load") and n < 4:
+            text = f"{text}.{SWIZZLE[:n]}"  # GLSL reads four components; Texture2D<float> has one
+        return text
+
+    def texture_method(self, e: ir.MethodCall) -> str:
         obj_t = e.obj.type
         if isinstance(obj_t, T.Object):
             raise Unsupported(f"geometry shader stream method '{e.name}' is not supported", e.span)
@@ -566,8 +588,11 @@ class Emitter:
             if n == 1:
                 return f"texelFetch({s}, {loc})"
             coord = f"{loc}.{SWIZZLE[:n - 1]}" if n > 2 else f"{loc}.x"
+            if len(a) > 1:
+                return f"texelFetchOffset({s}, {coord}, {loc}.{SWIZZLE[n - 1]}, {a[1]})"
             return f"texelFetch({s}, {coord}, {loc}.{SWIZZLE[n - 1]})"
         if name == "Gather":
+            self.need(self.d.texture_gather, e, "textureGather")
             return f"textureGather({s}, {rest[0]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
 
@@ -634,7 +659,9 @@ class Emitter:
         self.line(f"switch ({self.expr(s.expr)})")
         self.line("{")
         for k, c in enumerate(s.cases):
-            self.line("default:" if c.value is None else f"case {c.value}:")
+            unsigned = T.kind_of(s.expr.type) in T.UNSIGNED_KINDS
+            label = None if c.value is None else f"{c.value & 0xFFFFFFFF}u" if unsigned else str(c.value)
+            self.line("default:" if label is None else f"case {label}:")
             self.depth += 1
             for x in c.body:
                 self.stmt(x)

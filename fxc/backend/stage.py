@@ -191,6 +191,8 @@ class StageWriter(Emitter):
         if isinstance(dst, T.Matrix):
             raise Unsupported(f"matrix varyings ('{dst}') are not supported by the GLSL back end")
         n = T.components(dst)
+        if isinstance(dst, T.Vector) and dst.size == 4 and T.components(src) < 4:
+            return self.pad(value, src, dst)  # float4 VPOS: (x, y, 0, 1)
         sw = "xyzw"[:n]
         part = f"{value}.{sw}" if isinstance(src, T.Vector) and src.size > n else value
         part_t = T.Vector(src.kind, n) if n > 1 else T.Scalar(src.kind)

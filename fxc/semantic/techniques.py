@@ -174,6 +174,8 @@ class EffectBuilder:
             return _FAILED
         if isinstance(e, A.Name):
             sym = self.c.globals.lookup(e.id)
+            if sd.kind in ("enum", "flags") and states.resolve_ident(sd, e.id) is not None:
+                return states.resolve_ident(sd, e.id)  # `AddressU = Clamp` with a parameter named Clamp
             if isinstance(sym, ir.Variable):
                 if sym.uid in self.c.consts and sd.kind not in ("texture", "sampler", "shader"):
                     return self.c.consts[sym.uid]
