@@ -182,6 +182,69 @@ def cmd_conformance(args) -> int:
     return EXIT_OK if summary["total"]["failed"] == 0 else EXIT_ERRORS
 
 
+def _parse_set(items, effect):
+    """`--set name=value` (vectors as 1,0,0): values checked against the parameter and UIMin/UIMax."""
+    params, problems = {}, []
+    for item in items:
+        name, sep, text = item.partition("=")
+        param = effect.parameter(name.strip())
+        if not sep or param is None:
+            problems.append(f"--set {item}: " + ("expected NAME=VALUE" if not sep else f"no parameter '{name}'"))
+            continue
+        try:
+            values = [float(x) for x in text.split(",")]
+        except ValueError:
+            problems.append(f"--set {item}: '{text}' is not a number or a list of numbers")
+            continue
+        from .semantic import types as T
+        want = T.components(param.type)
+        if len(values) != want and len(values) != 1:
+            problems.append(f"--set {item}: '{name}' is a {param.type} and takes {want} value(s)")
+            continue
+        for bound, test in (("UIMin", lambda v, b: v < b), ("UIMax", lambda v, b: v > b)):
+            a = param.annotation(bound)
+            if a is not None and isinstance(a.value, (int, float)) and any(test(v, a.value) for v in values):
+                sys.stderr.write(f"fxc: warning: --set {item}: outside {bound} = {a.value}\n")
+        params[param.name] = values[0] if len(values) == 1 else tuple(values)
+    return params, problems
+
+
+def cmd_render(args) -> int:
+    from .runtime.context import ContextError
+    from .runtime.runner import EffectRunner, RenderError
+
+    try:
+        w, h = (int(x) for x in args.size.lower().split("x"))
+    except ValueError:
+        sys.stderr.write(f"fxc: error: --size takes WxH, not '{args.size}'\n")
+        return EXIT_USAGE
+    try:
+        runner = EffectRunner(args.file, size=(w, h), mesh=args.mesh, options=_options(args))
+    except RenderError as e:
+        sys.stderr.write(str(e))
+        return EXIT_ERRORS
+    except (ContextError, OSError) as e:
+        sys.stderr.write(f"fxc: error: {e}\n")
+        return EXIT_USAGE
+    params, problems = _parse_set(args.set, runner.effect)
+    if problems:
+        sys.stderr.write("".join(f"fxc: error: {p}\n" for p in problems))
+        return EXIT_USAGE
+    try:
+        frame = None
+        for k in range(max(1, args.frames)):
+            frame = runner.render(args.technique, params, args.time + k / 60.0)
+    except RenderError as e:
+        sys.stderr.write(f"fxc: error: {e}\n")
+        return EXIT_ERRORS
+    for warning in frame.warnings:
+        sys.stderr.write(f"{args.file}: warning: {warning}\n")
+    from PIL import Image
+    Image.fromarray(frame.image, "RGBA").save(args.output)
+    runner.release()
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _ArgumentParser(prog="fxc", description="Compile and run Direct3D / FX Composer effect files.")
     from . import __version__
@@ -211,6 +274,18 @@ def build_parser() -> argparse.ArgumentParser:
                       help=f"only this area (repeatable): {', '.join(AREAS)}")
     conf.add_argument("--report", metavar="FILE", help="also write the table: FILE.json or FILE.md")
     conf.set_defaults(run=cmd_conformance)
+    rend = sub.add_parser("render", help="render a technique of an effect to a PNG image")
+    rend.add_argument("file", metavar="FILE")
+    rend.add_argument("--technique", metavar="T", help="the technique (default: the effect's Script or the first)")
+    rend.add_argument("--mesh", default="sphere", metavar="NAME|file.obj",
+                      help="sphere, torus, cube, plane, cylinder, quad, or a Wavefront OBJ file")
+    rend.add_argument("--size", default="512x512", metavar="WxH")
+    rend.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="set a parameter (vectors as 1,0,0)")
+    rend.add_argument("--time", type=float, default=0.0, metavar="T", help="the Time semantic, in seconds")
+    rend.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, keep the last")
+    rend.add_argument("-o", "--output", default="out.png", metavar="out.png")
+    _add_frontend_options(rend)
+    rend.set_defaults(run=cmd_render)
     return p
 
 

@@ -19,6 +19,7 @@ so their interpolated value at a pixel centre is the same function of that pixel
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import ctypes.util
 import functools
@@ -45,20 +46,20 @@ def normal_semantic(s: str) -> str:
     return s if s[-1:].isdigit() else s + "0"
 
 
-def stream_value(semantic: str, u: float, v: float) -> tuple[float, float, float, float]:
-    """The value of a vertex stream at texture coordinate (u, v) of the quad."""
+def stream_value(semantic: str, u: float, v: float, z: float = QUAD_Z) -> tuple[float, float, float, float]:
+    """The value of a vertex stream at texture coordinate (u, v) of the quad (z: POSITION's)."""
     s = normal_semantic(semantic)
     if s in ("POSITION0", "SV_POSITION0"):
-        return (2 * u - 1, 1 - 2 * v, QUAD_Z, 1.0)
+        return (2 * u - 1, 1 - 2 * v, z, 1.0)
     if s.startswith("TEXCOORD"):
         n = int(s[len("TEXCOORD"):])
         return (u, v, 0.0, 1.0) if n == 0 else (u, v, float(n), 1.0)
     return _CONSTANT_STREAMS.get(s, (0.0, 0.0, 0.0, 0.0))
 
 
-def stream(semantic: str, winding: str = "cw") -> np.ndarray:
+def stream(semantic: str, winding: str = "cw", z: float = QUAD_Z) -> np.ndarray:
     """4 vertices x 4 components, in drawing order."""
-    return np.array([stream_value(semantic, *CORNER_UV[i]) for i in ORDER[winding]], "f4")
+    return np.array([stream_value(semantic, *CORNER_UV[i], z) for i in ORDER[winding]], "f4")
 
 
 # --------------------------------------------------------------------------- contexts
@@ -118,8 +119,26 @@ class _EGL:
         if not self.context:
             raise OSError("eglCreateContext (OpenGL ES 3.0) failed")
         egl.eglMakeCurrent.argtypes = [P, P, P, P]
+        for fn in (egl.eglGetCurrentContext, egl.eglGetCurrentDisplay):
+            fn.restype, fn.argtypes = P, []
+        egl.eglGetCurrentSurface.restype, egl.eglGetCurrentSurface.argtypes = P, [I]
+        egl.eglMakeCurrent.restype = ctypes.c_uint
+
+    @contextlib.contextmanager
+    def current(self):
+        """Makes the ES context current, and the one that was current before current again after."""
+        egl = self.lib
+        before = (egl.eglGetCurrentDisplay(), egl.eglGetCurrentSurface(0x3059), egl.eglGetCurrentSurface(0x305A),
+                  egl.eglGetCurrentContext())
         if not egl.eglMakeCurrent(self.display, None, None, self.context):
             raise OSError("eglMakeCurrent failed (no surfaceless contexts?)")
+        try:
+            yield
+        finally:
+            if before[0] and before[3]:
+                egl.eglMakeCurrent(*before)
+            else:
+                egl.eglMakeCurrent(self.display, None, None, None)
 
 
 @functools.cache
@@ -127,14 +146,41 @@ def es_context():
     """An OpenGL ES 3 context from the same EGL driver, or None when EGL offers none."""
     import moderngl
 
-    desktop_context()  # made first; the harness switches between them with `with ctx:`
+    desktop_context()  # made first; the harness makes each current while it draws
+    saved = moderngl._store.default_context
+    ctx = None
     try:
         egl = _EGL()
-        ctx = moderngl.create_context(require=300, backend="egl")
+        # moderngl wraps the current context (its default loader resolves GL entry points
+        # through the current EGL context); it would otherwise try GLX detection
+        with egl.current():
+            moderngl.init_context()
+            ctx = moderngl._store.default_context
     except Exception:  # no GLES 3 through EGL: the caller falls back
         return None
-    ctx._fxc_egl = egl  # keep the EGL objects alive with the context
+    finally:
+        moderngl._store.default_context = saved
+    if ctx is None or ctx is saved or ctx.version_code < 300:
+        return None
+    _ES_EGL[id(ctx)] = egl
     return ctx
+
+
+_ES_EGL: dict[int, _EGL] = {}
+
+
+@contextlib.contextmanager
+def _current(ctx):
+    """Makes ctx current while the harness draws.  The desktop context stays current afterwards
+    (callers that never switch contexts expect it); the OpenGL ES one hands back to whatever was
+    current before."""
+    egl = _ES_EGL.get(id(ctx))
+    if egl is not None:
+        with egl.current():
+            yield
+    else:
+        ctx.__enter__()  # no __exit__: that would make "nothing" current again
+        yield
 
 
 def gl():
@@ -163,6 +209,8 @@ class TextureBinding:
     states: list = field(default_factory=list)   # the reflection's sampler states
     dx10: bool = False           # a D3D10 state object (other defaults than D3D9 samplers)
     uniform: str | None = None   # the GLSL sampler uniform to point at the unit (GLSL programs)
+    texture: object = None       # a moderngl texture of the caller's, sampled as its own parameters
+                                 # say, instead of a known texture behind Direct3D sampler states
 
 
 @dataclass
@@ -173,6 +221,7 @@ class Draw:
     colors: int = 1                               # render targets 0 .. colors-1
     depth: bool = False                           # read the depth buffer back
     textures: list[TextureBinding] = field(default_factory=list)
+    z: float = QUAD_Z                             # the quad's POSITION.z (w is 1)
 
 
 @dataclass
@@ -214,7 +263,8 @@ class Renderer:
 
     @property
     def description(self) -> str:
-        info = self.ctx.info
+        with _current(self.ctx):
+            info = self.ctx.info
         return f"{info['GL_RENDERER']} ({info['GL_VERSION']})"
 
     # ---- textures and samplers
@@ -270,6 +320,10 @@ class Renderer:
         GL = gl()
         samplers = []
         for b in bindings:
+            if b.texture is not None:
+                b.texture.use(location=b.unit)
+                GL.glBindSampler(b.unit, 0)
+                continue
             kind, elem = TX.kind_of(b.glsl_type), TX.element_kind(b.glsl_type)
             target, name = self._texture(kind, elem)
             GL.glActiveTexture(GL.GL_TEXTURE0 + b.unit)
@@ -385,7 +439,7 @@ class Renderer:
     # ---- GLSL programs (moderngl)
     def render_glsl(self, program: GlslProgram, draw: Draw) -> dict[str, np.ndarray]:
         ctx = self.ctx
-        with ctx:
+        with _current(ctx):
             try:
                 prog = ctx.program(vertex_shader=program.vertex, fragment_shader=program.fragment)
             except Exception as e:
@@ -401,7 +455,7 @@ class Renderer:
                 if name not in prog:
                     continue
                 attr = prog[name]
-                data = stream(semantic, draw.winding)[:, : attr.dimension]
+                data = stream(semantic, draw.winding, draw.z)[:, : attr.dimension]
                 kind = "i" if attr.shape in ("i", "I") else "u" if attr.shape == "u" else "f"
                 if kind != "f":
                     data = np.trunc(data).astype("i4" if kind == "i" else "u4")
@@ -424,7 +478,7 @@ class Renderer:
         ctx = self.ctx
         if not has_gl_spirv(ctx):
             raise RenderError("the GL driver has no GL_ARB_gl_spirv")
-        with ctx:
+        with _current(ctx):
             GL = gl()
             prog = _spirv_program(GL, program)
             fbo, colors, depth = self._targets(draw)
@@ -432,7 +486,7 @@ class Renderer:
             vao = GL.glGenVertexArrays(1)
             GL.glBindVertexArray(vao)
             for loc, semantic, n, kind in program.attributes:
-                data = stream(semantic, draw.winding)[:, :n]
+                data = stream(semantic, draw.winding, draw.z)[:, :n]
                 if kind != "f":
                     data = np.trunc(data).astype("i4" if kind == "i" else "u4")
                 buf = ctx.buffer(np.ascontiguousarray(data).tobytes())

@@ -100,7 +100,17 @@ COMPARISON = {i: 0x1FF + i for i in range(1, 9)}
 
 
 def _state_values(states) -> dict[str, object]:
-    return {s["name"].lower(): s["value"] for s in states if s.get("index") in (None, 0)}
+    """State name -> value; values that are not numbers (a reference where an enumeration was
+    meant) are left out, so the state keeps Direct3D's default."""
+    out = {}
+    for s in states:
+        v = s["value"]
+        if s.get("index") not in (None, 0) or isinstance(v, dict):
+            continue
+        if isinstance(v, list) and not all(isinstance(x, (int, float)) for x in v):
+            continue
+        out[s["name"].lower()] = v
+    return out
 
 
 def _d3dcolor(v) -> tuple[float, float, float, float]:

@@ -37,38 +37,42 @@ float4 AsfloatInt() : SV_Target { int i = -1082130432; return float4(asfloat(i *
 technique AsfloatInt < float4 Expected = {-1, 0, 0.5, 0}; > { pass { PS5(AsfloatInt); } }
 
 float4 Countbits() : SV_Target { return countbits(Counted); }
-technique Countbits < float4 Expected = {0, 32, 4, 2}; > { pass { PS5(Countbits); } }
+technique Countbits < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+    float4 Expected = {0, 32, 4, 2}; > { pass { PS5(Countbits); } }
 
 float4 FirstbithighUnsigned() : SV_Target { return (int4)firstbithigh(High); }
-technique FirstbithighUnsigned < float4 Expected = {16, 0, -1, 31}; > { pass { PS5(FirstbithighUnsigned); } }
+technique FirstbithighUnsigned < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+    float4 Expected = {16, 0, -1, 31}; > { pass { PS5(FirstbithighUnsigned); } }
 
 float4 FirstbithighSigned() : SV_Target { return firstbithigh(Signed); }
-technique FirstbithighSigned < float4 Expected = {-1, 0, 2, 2}; > { pass { PS5(FirstbithighSigned); } }
+technique FirstbithighSigned < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+    float4 Expected = {-1, 0, 2, 2}; > { pass { PS5(FirstbithighSigned); } }
 
 float4 Firstbitlow() : SV_Target { return (int4)firstbitlow(Low); }
-technique Firstbitlow < float4 Expected = {16, -1, 31, 2}; > { pass { PS5(Firstbitlow); } }
+technique Firstbitlow < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+    float4 Expected = {16, -1, 31, 2}; > { pass { PS5(Firstbitlow); } }
 
 float4 FirstbitlowSigned() : SV_Target { return firstbitlow(Signed); }
-technique FirstbitlowSigned < float4 Expected = {0, 1, 3, 0}; > { pass { PS5(FirstbitlowSigned); } }
+technique FirstbitlowSigned < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+    float4 Expected = {0, 1, 3, 0}; > { pass { PS5(FirstbitlowSigned); } }
 
 float4 Reversebits() : SV_Target { uint4 r = reversebits(Reverse); return float4(r.x >> 16, r.y >> 16, r.z >> 16, r.z & 0xFFFF); }
-technique Reversebits < float4 Expected = {32768, 61440, 7786, 11336}; > { pass { PS5(Reversebits); } }
+technique Reversebits < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+    float4 Expected = {32768, 61440, 7786, 11336}; > { pass { PS5(Reversebits); } }
 
 float4 F32tof16() : SV_Target { return f32tof16(Halves); }
 technique F32tof16 < string XFail = "fxc rejects f32tof16 and f16tof32 on vectors (\"not supported by the GLSL back end\")";
     float4 Expected = {15360, 49152, 31743, 14336}; > { pass { PS5(F32tof16); } }
 
 float4 F32tof16Infinity() : SV_Target { return float4(f32tof16(1 / Zero), f32tof16(-1 / Zero), f32tof16(Zero), f32tof16(-Zero)); }
-technique F32tof16Infinity < string XFail_glsl330 = "fxc emits packHalf2x16 / unpackHalf2x16, which GLSL 3.30 lacks (GLSL 4.20 / ARB_shading_language_packing)";
-    float4 Expected = {31744, 64512, 0, 32768}; > { pass { PS5(F32tof16Infinity); } }
+technique F32tof16Infinity < float4 Expected = {31744, 64512, 0, 32768}; > { pass { PS5(F32tof16Infinity); } }
 
 float4 F16tof32() : SV_Target { return f16tof32(HalfBits); }
 technique F16tof32 < string XFail = "fxc rejects f32tof16 and f16tof32 on vectors (\"not supported by the GLSL back end\")";
     float4 Expected = {1, -2, 65504, 5.96046448e-08}; float Tolerance = 0; > { pass { PS5(F16tof32); } }
 
 float4 F16tof32Specials() : SV_Target { return float4(f16tof32(0x7C00 + HalfBits.w - 1), f16tof32(0xFC00 + HalfBits.w - 1), f16tof32(0x8000), f16tof32(0x3555)); }
-technique F16tof32Specials < string XFail_glsl330 = "fxc emits packHalf2x16 / unpackHalf2x16, which GLSL 3.30 lacks (GLSL 4.20 / ARB_shading_language_packing)";
-    string Expected = "inf -inf 0 0.333251953"; > { pass { PS5(F16tof32Specials); } }
+technique F16tof32Specials < string Expected = "inf -inf 0 0.333251953"; > { pass { PS5(F16tof32Specials); } }
 
 float4 ColorToUbyte4() : SV_Target { return D3DCOLORtoUBYTE4(float4(1, 0.6, 0.2, 0) * F.x); }
 technique ColorToUbyte4 < float4 Expected = {51, 153, 255, 0}; > { pass { PS5(ColorToUbyte4); } }
@@ -77,7 +81,7 @@ float4 ColorToUbyte4Sm3() : COLOR { int4 c = D3DCOLORtoUBYTE4(float4(0, 1, 0.5, 
 technique ColorToUbyte4Sm3 < float4 Expected = {127, 255, 0, 255}; > { pass { PS3(ColorToUbyte4Sm3); } }
 
 float4 F32tof16Scalars() : SV_Target { return float4(f32tof16(Halves.x), f32tof16(Halves.y), f32tof16(Halves.z), f32tof16(Halves.w)); }
-technique F32tof16Scalars < float4 Expected = {15360, 49152, 31743, 14336}; string XFail_glsl330 = "fxc emits packHalf2x16 / unpackHalf2x16, which GLSL 3.30 lacks (GLSL 4.20 / ARB_shading_language_packing)"; > { pass { PS5(F32tof16Scalars); } }
+technique F32tof16Scalars < float4 Expected = {15360, 49152, 31743, 14336}; > { pass { PS5(F32tof16Scalars); } }
 
 float4 F16tof32Scalars() : SV_Target { return float4(f16tof32(HalfBits.x), f16tof32(HalfBits.y), f16tof32(HalfBits.z), f16tof32(HalfBits.w)); }
-technique F16tof32Scalars < float4 Expected = {1, -2, 65504, 5.96046448e-08}; float Tolerance = 0; string XFail_glsl330 = "fxc emits packHalf2x16 / unpackHalf2x16, which GLSL 3.30 lacks (GLSL 4.20 / ARB_shading_language_packing)"; > { pass { PS5(F16tof32Scalars); } }
+technique F16tof32Scalars < float4 Expected = {1, -2, 65504, 5.96046448e-08}; float Tolerance = 0; > { pass { PS5(F16tof32Scalars); } }

@@ -66,5 +66,4 @@ float4 ModfScalar() : COLOR { float ip; float f = modf(-7.75 * FmodY.x / 2, ip);
 technique ModfScalar < float4 Expected = {-0.75, -7, -7.75, 0}; > { pass { PS3(ModfScalar); } }
 
 float4 RoundingOnMatrices() : COLOR { float2x2 m = float2x2(Mixed); float2x2 r = floor(m) + frac(m); return float4(r[0], r[1]); }
-technique RoundingOnMatrices < string XFail = "fxc passes matrices to GLSL floor and fract, which take only scalars and vectors: the driver rejects the shader";
-    float4 Expected = {-2.5, -0.25, 0.75, 3.5}; > { pass { PS3(RoundingOnMatrices); } }
+technique RoundingOnMatrices < float4 Expected = {-2.5, -0.25, 0.75, 3.5}; > { pass { PS3(RoundingOnMatrices); } }

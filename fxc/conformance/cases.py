@@ -1,0 +1,191 @@
+"""The cases: effect files under ``<cases>/<area>/*.fx``, one case per technique.
+
+A case's technique (or its pass) carries the expectation as annotations, written from Microsoft's
+documentation of what the HLSL computes::
+
+    technique fmod_negative_x < float4 Expected = {-1.5, 1.5, -1.5, 0}; >
+    { pass { VertexShader = compile vs_3_0 QuadVS(); PixelShader = compile ps_3_0 FmodNeg(); } }
+
+Annotations (names are case-insensitive; pass annotations override the technique's):
+
+``Expected`` / ``Expected0`` .. ``Expected7``
+    the value of render target n (COLORn / SV_Targetn); a scalar or vector compares that many
+    leading components; a string lists numbers and ``inf``, ``-inf``, ``nan`` (any NaN).
+``ExpectedDepth``
+    the value of the depth buffer.
+``Tolerance`` (1e-6), ``RelTolerance`` (1e-6)
+    ``|got - expected| <= Tolerance + RelTolerance * |expected|``.
+``Size`` (int2, 1x1), ``Pixel`` (int2)
+    the render target size; the pixel checked (every pixel when absent).
+``Winding`` (``"cw"``), ``Clear`` (float4, -9 everywhere)
+    ``"ccw"`` draws the quad as a Direct3D back face; the targets' clear value.
+``XFail`` / ``XFail_<target>``
+    fxc is known to get this case wrong (on every target / on one): the reason.  The case stays
+    in the suite and must keep failing (strict).
+``Doc``
+    where the expectation comes from (a Microsoft page), for readers.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import AREAS
+
+DEFAULT_TOLERANCE = 1e-6
+DEFAULT_REL_TOLERANCE = 1e-6
+
+
+def default_root() -> Path:
+    """The cases shipped in the wheel (fxc/conformance/data), else a checkout's tests/conformance."""
+    env = os.environ.get("FXC_CONFORMANCE_CASES")
+    if env:
+        return Path(env)
+    here = Path(__file__).resolve().parent
+    for c in (here / "data", here.parents[1] / "tests" / "conformance"):
+        if c.is_dir():
+            return c
+    raise FileNotFoundError("the conformance cases were not found (set FXC_CONFORMANCE_CASES)")
+
+
+@dataclass
+class Case:
+    id: str                       # area/file/technique
+    area: str
+    path: Path
+    technique: str
+    expected: dict[str, tuple[float, ...]] = field(default_factory=dict)   # COLOR0.., DEPTH
+    tolerance: float = DEFAULT_TOLERANCE
+    rel_tolerance: float = DEFAULT_REL_TOLERANCE
+    size: tuple[int, int] = (1, 1)
+    pixel: tuple[int, int] | None = None
+    winding: str = "cw"
+    clear: tuple[float, float, float, float] | None = None
+    xfail: dict[str, str] = field(default_factory=dict)   # "*" or a target -> reason
+    doc: str = ""
+    problem: str | None = None    # a malformed case (reported as a failure)
+
+    def xfail_reason(self, target: str) -> str | None:
+        return self.xfail.get(target) or self.xfail.get("*")
+
+
+@dataclass
+class CaseFile:
+    path: Path
+    area: str
+    cases: list[Case]
+    error: str | None = None      # the file does not check: every case fails with this
+
+
+def _number(x) -> float:
+    if isinstance(x, bool):
+        return 1.0 if x else 0.0
+    if isinstance(x, str):
+        t = x.strip().lower()
+        special = {"inf": math.inf, "+inf": math.inf, "-inf": -math.inf, "nan": math.nan}
+        return special[t] if t in special else float(t)
+    return float(x)
+
+
+def values(v) -> tuple[float, ...]:
+    """An annotation's value as numbers (strings may say inf, -inf, nan)."""
+    if isinstance(v, str):
+        return tuple(_number(p) for p in v.replace(",", " ").split())
+    if isinstance(v, (list, tuple)):
+        out = []
+        for x in v:
+            out.extend(values(x))
+        return tuple(out)
+    return (_number(v),)
+
+
+def _int2(v, what: str) -> tuple[int, int]:
+    n = values(v)
+    if len(n) != 2:
+        raise ValueError(f"{what} takes two numbers")
+    return int(n[0]), int(n[1])
+
+
+def case_from_annotations(case: Case, annotations: dict) -> Case:
+    """Reads a case's annotations (name -> value, technique's then pass's)."""
+    a = {k.lower(): v for k, v in annotations.items()}
+    try:
+        for k, v in a.items():
+            if k == "expected" or (k.startswith("expected") and k[8:].isdigit()):
+                case.expected[f"COLOR{int(k[8:] or 0)}"] = values(v)
+            elif k == "expecteddepth":
+                case.expected["DEPTH"] = values(v)
+            elif k.startswith("xfail"):
+                target = k[6:] if k.startswith("xfail_") else "*"
+                case.xfail[target] = str(v)
+        case.tolerance = values(a["tolerance"])[0] if "tolerance" in a else DEFAULT_TOLERANCE
+        case.rel_tolerance = values(a["reltolerance"])[0] if "reltolerance" in a else DEFAULT_REL_TOLERANCE
+        if "size" in a:
+            case.size = _int2(a["size"], "Size")
+        if "pixel" in a:
+            case.pixel = _int2(a["pixel"], "Pixel")
+        if "winding" in a:
+            case.winding = str(a["winding"]).lower()
+            if case.winding not in ("cw", "ccw"):
+                raise ValueError("Winding is \"cw\" or \"ccw\"")
+        if "clear" in a:
+            c = values(a["clear"])
+            case.clear = tuple((list(c) * 4)[:4])
+        case.doc = str(a.get("doc", ""))
+        if not case.expected:
+            raise ValueError("no Expected annotation")
+    except (ValueError, TypeError, KeyError) as e:
+        case.problem = f"malformed case annotations: {e}"
+    return case
+
+
+def render_errors(diags) -> str:
+    """The errors of a compile, rendered (its warnings left out)."""
+    from ..diagnostics import Severity, render_all
+
+    return render_all([d for d in diags.items if d.severity is Severity.ERROR])
+
+
+def load_file(path: Path, area: str) -> CaseFile:
+    """The cases of one effect file, from the effect model (annotations folded by the checker)."""
+    from ..pipeline import check_file, parse_file
+    from ..syntax import ast as A
+
+    stem = path.stem
+    checked = check_file(str(path))
+    if not checked.ok:
+        text = render_errors(checked.diags)
+        # the techniques still name the cases, each failing with the file's diagnostics
+        names = []
+        front = parse_file(str(path))
+        if front.unit is not None:
+            names = [d.name or f"technique{i}" for i, d in enumerate(front.unit.decls) if isinstance(d, A.Technique)]
+        cases = [Case(f"{area}/{stem}/{n}", area, path, n, problem="the case file does not compile") for n in names]
+        return CaseFile(path, area, cases, error=text or "the case file does not compile")
+    cases = []
+    for t in checked.effect.techniques:
+        annos = {a.name: a.value for a in t.annotations}
+        if t.passes:
+            annos.update({a.name: a.value for a in t.passes[0].annotations})
+        cases.append(case_from_annotations(Case(f"{area}/{stem}/{t.name}", area, path, t.name), annos))
+    return CaseFile(path, area, cases)
+
+
+def case_files(root: Path | None = None, areas: list[str] | None = None) -> list[tuple[Path, str]]:
+    root = Path(root) if root else default_root()
+    out = []
+    for area in AREAS:
+        if areas and area not in areas:
+            continue
+        d = root / area
+        if d.is_dir():
+            out.extend((p, area) for p in sorted(d.glob("*.fx")))
+    return out
+
+
+def load(root: Path | None = None, areas: list[str] | None = None) -> list[CaseFile]:
+    """Every case file of the suite (of the given areas), in area order."""
+    return [load_file(p, a) for p, a in case_files(root, areas)]
