@@ -8,24 +8,14 @@ Prints the median per effect, per pass and per 1,000 source lines, and where the
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from fxc.pipeline import Options, _check, _compile, parse_file  # noqa: E402
-
-
-def median(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
+from frontend import median_time as median  # noqa: E402  (bench/ is on sys.path when run as a script)
 
 
 def main() -> None:
