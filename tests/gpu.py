@@ -1,4 +1,6 @@
-"""A headless GL context for tests (EGL: Mesa's llvmpipe on machines without a GPU)."""
+"""GPU helpers of the tests, on the conformance harness (fxc/conformance/gl.py): one headless EGL
+context (Mesa's llvmpipe on machines without a GPU), Direct3D's full-screen quad drawn into an
+RGBA32F target, GLSL programs through moderngl and SPIR-V through GL_ARB_gl_spirv."""
 
 from __future__ import annotations
 
@@ -6,12 +8,17 @@ import functools
 
 import numpy as np
 
+from fxc.conformance.gl import (Draw, GlslProgram, Renderer, SpirvProgram, TextureBinding, desktop_context,
+                                gl, has_gl_spirv as _has_gl_spirv)
+
+__all__ = ["context", "link", "render_quad", "gl", "has_gl_spirv", "render_spirv"]
+
+context = desktop_context
+
 
 @functools.cache
-def context():
-    import moderngl
-
-    return moderngl.create_context(standalone=True, backend="egl")
+def _renderer() -> Renderer:
+    return Renderer("gl")
 
 
 def link(vertex: str, fragment: str):
@@ -26,60 +33,18 @@ def link(vertex: str, fragment: str):
 
 
 def render_quad(vertex: str, fragment: str, size=(4, 4), uniforms=None, attributes=("a_POSITION0",)) -> np.ndarray:
-    """Draws a full-screen quad (POSITION in clip space, TEXCOORD0 top-left (0,0)) into an RGBA32F
-    target and returns its pixels, row 0 at the top, as the image is stored."""
-    ctx = context()
-    prog = link(vertex, fragment)
-    for name, value in (uniforms or {}).items():
-        if name in prog:
-            prog[name].value = value
-    # D3D's full-screen quad: clip-space corners, uv (0,0) at the top-left
-    quad = np.array([
-        -1, 1, 0, 1, 0, 0,
-        1, 1, 0, 1, 1, 0,
-        -1, -1, 0, 1, 0, 1,
-        1, -1, 0, 1, 1, 1,
-    ], dtype="f4")
-    vbo = ctx.buffer(quad.tobytes())
-    layout = []
-    if "a_POSITION0" in prog:
-        layout.append("a_POSITION0")
-    if "a_TEXCOORD0" in prog:
-        layout.append("a_TEXCOORD0")
-    fmt = " ".join(["4f" if "a_POSITION0" in layout else "16x", "2f" if "a_TEXCOORD0" in layout else "8x"])
-    vao = ctx.vertex_array(prog, [(vbo, fmt, *layout)])
-    tex = ctx.texture(size, 4, dtype="f4")
-    fbo = ctx.framebuffer([tex])
-    fbo.use()
-    ctx.viewport = (0, 0, *size)
-    fbo.clear(0, 0, 0, 0)
-    vao.render(mode=ctx.TRIANGLE_STRIP if hasattr(ctx, "TRIANGLE_STRIP") else 5)
-    data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype="f4").reshape(size[1], size[0], 4)
-    for o in (vao, vbo, fbo, tex, prog):
-        o.release()
-    return data.copy()
-
-
-QUAD = np.array([-1, 1, 0, 1, 0, 0, 1, 1, 0, 1, 1, 0, -1, -1, 0, 1, 0, 1, 1, -1, 0, 1, 1, 1], dtype="f4")
-SPIR_V_FORMAT = 0x9551  # GL_SHADER_BINARY_FORMAT_SPIR_V
-
-
-def gl():
-    """PyOpenGL's GL module, on the EGL context moderngl made current."""
-    import os
-
-    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
-    context()
-    import OpenGL
-
-    OpenGL.ERROR_CHECKING = False  # moderngl owns the context; statuses are checked explicitly
-    from OpenGL import GL
-
-    return GL
+    """Draws a full-screen quad (POSITION in clip space at z = 0, TEXCOORD0 top-left (0,0)) into an RGBA32F
+    target cleared to 0 and returns its pixels, row 0 at the top, as the image is stored.
+    Uniform values are numbers or sequences; a matrix is given as HLSL's rows, flattened."""
+    link(vertex, fragment).release()
+    names = dict.fromkeys(("a_POSITION0", "a_TEXCOORD0", *attributes))
+    program = GlslProgram(vertex, fragment, [(a, a[2:] if a.startswith("a_") else a) for a in names],
+                          [(k, np.asarray(v, "f8")) for k, v in (uniforms or {}).items()])
+    return _renderer().render_glsl(program, Draw(size=tuple(size), clear=(0.0, 0.0, 0.0, 0.0), z=0.0))["COLOR0"]
 
 
 def has_gl_spirv() -> bool:
-    return "GL_ARB_gl_spirv" in context().extensions
+    return _has_gl_spirv(context())
 
 
 def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None = None,
@@ -88,58 +53,10 @@ def render_spirv(vertex: bytes, fragment: bytes, size=(4, 4), ubo: bytes | None 
     attribute `locations[0]` and TEXCOORD0 attribute `locations[1]` (None: unused); `ubo` holds the
     std140 uniform block (binding 0), `ubo_vs` a vertex-stage block at binding 1 when the stages'
     blocks differ; `textures` are (unit, moderngl texture) pairs."""
-    import ctypes
-
-    GL = gl()
-    from OpenGL.GL.ARB.gl_spirv import glSpecializeShaderARB
-
-    specialize = GL.glSpecializeShader if bool(GL.glSpecializeShader) else glSpecializeShaderARB
-    ctx = context()
-    prog = GL.glCreateProgram()
-    shaders = []
-    for module, kind, entry in ((vertex, GL.GL_VERTEX_SHADER, entries[0]),
-                                (fragment, GL.GL_FRAGMENT_SHADER, entries[1])):
-        sh = GL.glCreateShader(kind)
-        GL.glShaderBinary(1, [sh], SPIR_V_FORMAT, module, len(module))
-        specialize(sh, entry, 0, None, None)
-        if not GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS):
-            raise RuntimeError(GL.glGetShaderInfoLog(sh))
-        GL.glAttachShader(prog, sh)
-        shaders.append(sh)
-    GL.glLinkProgram(prog)
-    if not GL.glGetProgramiv(prog, GL.GL_LINK_STATUS):
-        raise RuntimeError(GL.glGetProgramInfoLog(prog))
-    tex = ctx.texture(size, 4, dtype="f4")
-    fbo = ctx.framebuffer([tex])
-    fbo.use()
-    fbo.clear(0, 0, 0, 0)
-    vbo = ctx.buffer(QUAD.tobytes())
-    ubuf = ctx.buffer(ubo) if ubo else None
-    vbuf = ctx.buffer(ubo_vs) if ubo_vs else None
-    vao = GL.glGenVertexArrays(1)
-    GL.glBindVertexArray(vao)
-    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, vbo.glo)
-    for loc, offset, n in ((locations[0], 0, 4), (locations[1], 16, 2)):
-        if loc is not None:
-            GL.glEnableVertexAttribArray(loc)
-            GL.glVertexAttribPointer(loc, n, GL.GL_FLOAT, False, 24, ctypes.c_void_p(offset))
-    for unit, tex_obj in textures:
-        tex_obj.use(location=unit)
-    if ubuf is not None:
-        GL.glBindBufferBase(GL.GL_UNIFORM_BUFFER, 0, ubuf.glo)
-    if vbuf is not None:
-        GL.glBindBufferBase(GL.GL_UNIFORM_BUFFER, 1, vbuf.glo)
-    GL.glUseProgram(prog)
-    GL.glViewport(0, 0, *size)
-    GL.glDrawArrays(GL.GL_TRIANGLE_STRIP, 0, 4)
-    GL.glFinish()
-    data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype="f4").reshape(size[1], size[0], 4).copy()
-    GL.glUseProgram(0)
-    GL.glBindVertexArray(0)
-    GL.glDeleteVertexArrays(1, [vao])
-    for sh in shaders:
-        GL.glDeleteShader(sh)
-    GL.glDeleteProgram(prog)
-    for o in (vbo, fbo, tex) + tuple(b for b in (ubuf, vbuf) if b):
-        o.release()
-    return data
+    attributes = [(loc, semantic, n, "f") for loc, semantic, n in ((locations[0], "POSITION0", 4),
+                                                                    (locations[1], "TEXCOORD0", 2)) if loc is not None]
+    blocks = [(binding, data) for binding, data in ((0, ubo), (1, ubo_vs)) if data]
+    bound = [TextureBinding(unit, "", texture=tex) for unit, tex in textures]
+    program = SpirvProgram(vertex, fragment, attributes, blocks, tuple(entries))
+    return _renderer().render_spirv(program, Draw(size=tuple(size), clear=(0.0, 0.0, 0.0, 0.0), textures=bound,
+                                                 z=0.0))["COLOR0"]

@@ -22,8 +22,8 @@ Annotations (names are case-insensitive; pass annotations override the technique
 ``XFail`` / ``XFail_<target>``
     fxc is known to get this case wrong (on every target / on one): the reason.  The case stays
     in the suite and must keep failing (strict).
-``Doc``
-    where the expectation comes from (a Microsoft page), for readers.
+``Doc``, ``Note``
+    for readers: where the expectation comes from, what the case is about (not interpreted).
 """
 
 from __future__ import annotations

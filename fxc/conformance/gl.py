@@ -4,13 +4,17 @@ SPIR-V programs (GL_ARB_gl_spirv through PyOpenGL).
 
 Conventions (docs/reflection.md): the quad is given in Direct3D clip space, texture coordinate
 (0, 0) at the top-left; the emitted vertex shaders flip y, so an image read back from the GL
-framebuffer has the Direct3D top row first and is returned as it is stored.  glslang's SPIR-V is
-made with `--invert-y` and drawn with clip control ZERO_TO_ONE so that it lands the same way.
+framebuffer has the Direct3D top row first and is returned as it is stored.  SPIR-V made for
+Vulkan (fxc's glsl450 / spirv targets, glslang's HLSL front end with `--invert-y`) is drawn with
+clip control ZERO_TO_ONE, and its pixel shader's gl_FragCoord is made to count from that first
+row: Vulkan's viewport conventions, on GL.  Culling is off; GL_CCW is the front face.  The targets
+are cleared to -9 (a case may choose another value) and the 32-bit float depth buffer to 1, and
+the depth test always passes, so the depth buffer holds what the pixel wrote.
 
 The vertex streams of the quad, per semantic, are affine in the corner's texture coordinate (u, v),
 so their interpolated value at a pixel centre is the same function of that pixel's (u, v):
 
-    POSITION0   (2u - 1, 1 - 2v, 0.5, 1)        TEXCOORD0   (u, v, 0, 1)
+    POSITION0   (2u - 1, 1 - 2v, 0.5, 1)        TEXCOORD0   (u, v, 0, 1)       (z: Draw.z)
     TEXCOORDn   (u, v, n, 1) for n >= 1          COLOR0      (0.25, 0.5, 0.75, 1)
     COLOR1      (0.125, 0.375, 0.625, 0.875)     NORMAL0     (0, 0, 1, 0)
     TANGENT0    (1, 0, 0, 0)                     BINORMAL0   (0, 1, 0, 0)
