@@ -138,3 +138,16 @@ def test_operands_keep_their_grouping():
     got = value("float3 t = a + b; float2 s = (float2)(a * b) + t.xy; return float4(s, ldexp(a.x + b.x, 1), ldexp(a.y - b.y, 2));",
                 "float4 a; float4 b;", u)
     assert np.allclose(got, [(a * b)[0] + (a + b)[0], (a * b)[1] + (a + b)[1], (a[0] + b[0]) * 2, (a[1] - b[1]) * 4])
+
+
+def test_alpha_test_state_becomes_a_discard():
+    # AlphaTestEnable with AlphaFunc = Greater and AlphaRef = 128: alpha 0.25 is discarded, 0.75 kept
+    src = VS + ("float4 PS(float2 uv : TEXCOORD0) : COLOR { return float4(1, 1, 1, uv.x < 0.5 ? 0.25 : 0.75); }\n"
+                "technique T { pass P { VertexShader = compile vs_3_0 QuadVS(); PixelShader = compile ps_3_0 PS();"
+                " AlphaTestEnable = true; AlphaFunc = Greater; AlphaRef = 128; } }\n")
+    r = compile_source(src, "t.fx")
+    assert r.ok, render_all(r.diags)
+    cp = r.passes[0]
+    px = render_quad(cp.sources["vs"], cp.sources["ps"], (4, 1), None, ("a_POSITION0", "a_TEXCOORD0"))
+    assert np.allclose(px[0, :2], 0.0)                      # discarded: the cleared value stays
+    assert np.allclose(px[0, 2:], [1.0, 1.0, 1.0, 0.75])

@@ -19,6 +19,7 @@ from . import intrinsics, ir
 from . import types as T
 from .fold import NotConstant, fold
 from .types import Kind, Rank
+from .values import scalar_cast
 
 _uid = itertools.count(1)
 
@@ -762,7 +763,6 @@ class Checker:
     def expr_FloatLit(self, e: A.FloatLit):
         suffix = e.text[-1].lower()
         kind = {"h": Kind.HALF, "l": Kind.DOUBLE}.get(suffix, Kind.FLOAT)
-        from .values import scalar_cast
         return ir.Const(T.Scalar(kind), scalar_cast(e.value, kind), span=e.span)
 
     def expr_BoolLit(self, e: A.BoolLit):

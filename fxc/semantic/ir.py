@@ -8,7 +8,6 @@ resolved to symbols, so no later stage repeats a decision the checker made.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Union
 
 from ..source import Span
 from . import types as T
@@ -322,8 +321,6 @@ class Module:
     def function(self, decl: FunctionDecl) -> Function | None:
         return next((f for f in self.functions if f.decl.uid == decl.uid), None)
 
-
-LValue = Union[VarRef, Swizzle, MatrixSwizzle, Index, FieldRef]
 
 
 def walk(node):
