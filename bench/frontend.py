@@ -66,8 +66,11 @@ def warm(repeat: int) -> None:
 
 def cold(repeat: int) -> None:
     print("## Cold start of `fxc check` (one process per run)\n")
+    from common import CHILD_ENV, prepare_children  # bytecode caches, as an installed fxc has
+
+    prepare_children()
     effect = str(ROOT / "effects" / "per_pixel_lighting.fx")
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env = CHILD_ENV
 
     def run(args):
         return median_time(lambda: subprocess.run([sys.executable, *args], env=env, check=False,

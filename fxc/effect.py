@@ -9,6 +9,7 @@ values by the state tables.  Nothing here refers to the checker's internals.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Union
 
 from .semantic.types import Type
@@ -119,7 +120,15 @@ class Effect:
     script: tuple[ScriptCommand, ...] | None = None  # the STANDARDSGLOBAL parameter's Script
 
     def parameter(self, name: str) -> Parameter | None:
-        return next((p for p in self.parameters if p.name == name), None)
+        return self._parameters_by_name.get(name)
+
+    @cached_property
+    def _parameters_by_name(self) -> dict[str, Parameter]:
+        """The first parameter of each name (made on first use; no field, no part of ==)."""
+        out: dict[str, Parameter] = {}
+        for p in self.parameters:
+            out.setdefault(p.name, p)
+        return out
 
     def technique(self, name: str) -> Technique | None:
         return next((t for t in self.techniques if t.name == name), None)

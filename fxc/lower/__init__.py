@@ -16,7 +16,7 @@ from dataclasses import replace
 
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
-from .collect import reachable_functions, structs_in_order, types_used, used_globals
+from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
 from .interface import pixel_interface, vertex_interface
 from .program import StageProgram
 from .samplers import collect_samplers
@@ -36,17 +36,24 @@ def _alpha_test(p: Pass):
 
 
 def lower_stage(module: ir.Module, effect: Effect, binding,
-                vs_outputs: dict | None = None, p: Pass | None = None) -> StageProgram:
-    globals_by_name = {g.var.name: g.var for g in module.globals}
+                vs_outputs: dict | None = None, p: Pass | None = None,
+                nodes: BodyNodes | None = None) -> StageProgram:
+    nodes = nodes if nodes is not None else BodyNodes()  # each body walked once
+    globals_by_name = module.globals_by_name
     entry = specialise(module, binding, globals_by_name)
-    functions = reachable_functions(module, entry)
-    gvars = used_globals(functions, module)
-    by_uid = {g.var.uid: g for g in module.globals}
+    functions = reachable_functions(module, entry, nodes)
+    gvars = used_globals(functions, module, nodes)
+    functions, gvars, init_types = _with_initialisers(module, functions, gvars, nodes)
+    by_uid = module.globals_by_uid
     uniforms = [v for v in gvars if v.storage == "global"]
     statics = [by_uid[v.uid] for v in gvars if v.storage == "static"]
     consts = [by_uid[v.uid] for v in gvars if v.storage == "const"]
-    structs = structs_in_order(types_used(functions, gvars))
-    samplers = collect_samplers(functions, effect, globals_by_name)
+    structs = structs_in_order(types_used(functions, gvars, nodes) + init_types)
+    # samplers read by the functions, and by the static initialisers main runs first
+    inits = object()
+    init_nodes = [n for g in statics if g.init is not None for n in ir.walk(g.init)]
+    samplers = collect_samplers(functions + [inits], effect, globals_by_name,
+                                lambda fn: init_nodes if fn is inits else nodes(fn))
     prog = StageProgram(binding.stage, binding.profile, entry, functions, uniforms, statics, consts,
                         structs, samplers)
     if binding.stage == "vs":
@@ -58,19 +65,55 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
     return prog
 
 
+def _with_initialisers(module: ir.Module, functions: list, gvars: list, nodes: BodyNodes):
+    """What the initialisers of the used static globals use (they run at the start of main):
+    other globals and functions, to a fixed point.  Returns (functions, globals, their types)."""
+    by_uid = module.globals_by_uid
+    order = module.global_order
+    have_fns = {f.decl.uid for f in functions}
+    have_vars = {v.uid for v in gvars}
+    done: set[int] = set()
+    types: list = []
+    while True:
+        pending = [by_uid[v.uid] for v in gvars if v.storage == "static" and v.uid not in done
+                   and by_uid[v.uid].init is not None]
+        if not pending:
+            return functions, gvars, types
+        for g in pending:
+            done.add(g.var.uid)
+            for n in ir.walk(g.init):
+                if isinstance(n, ir.Expr):
+                    types.append(n.type)
+                if isinstance(n, ir.VarRef) and n.var.uid in order and n.var.uid not in have_vars:
+                    have_vars.add(n.var.uid)
+                elif isinstance(n, ir.Call) and n.func.uid not in have_fns:
+                    target = module.functions_by_uid.get(n.func.uid)
+                    if target is None:
+                        continue
+                    added = [f for f in reachable_functions(module, target, nodes) if f.decl.uid not in have_fns]
+                    have_fns.update(f.decl.uid for f in added)
+                    # after the others: they may call those (callees come before callers),
+                    # and nothing the entry reaches calls them
+                    functions = functions + added
+        fn_vars = {v.uid for v in used_globals(functions, module, nodes)}
+        have_vars |= fn_vars
+        gvars = [by_uid[uid].var for uid in sorted(have_vars, key=order.__getitem__)]
+
+
 def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass) -> dict[str, StageProgram]:
     programs: dict[str, StageProgram] = {}
+    nodes = BodyNodes()  # the stages share helper functions
     vs = p.shader("vs")
     vs_outputs = {}
     if vs is not None:
-        programs["vs"] = lower_stage(module, effect, vs)
+        programs["vs"] = lower_stage(module, effect, vs, nodes=nodes)
         for accs in programs["vs"].outputs_by_param.values():
             for a in accs:
                 if a.var is not None:
                     vs_outputs[a.semantic] = a.var
     ps = p.shader("ps")
     if ps is not None:
-        programs["ps"] = lower_stage(module, effect, ps, vs_outputs, p)
+        programs["ps"] = lower_stage(module, effect, ps, vs_outputs, p, nodes)
     _share_layout(module, programs)
     return programs
 
@@ -79,7 +122,9 @@ def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:
     """Pass 6: one uniform list and one set of sampler bindings for the whole pass, so that
     stages linked together (or bound to one Vulkan descriptor set) agree on them."""
     used = {v.uid for prog in programs.values() for v in prog.uniforms}
-    shared = [g.var for g in module.globals if g.var.uid in used]
+    order = module.global_order
+    by_uid = module.globals_by_uid
+    shared = [by_uid[uid].var for uid in sorted((u for u in used if u in order), key=order.__getitem__)]
     keys: list = []
     for prog in programs.values():
         keys += [k for k in prog.samplers if k not in keys]

@@ -10,12 +10,32 @@ from ..semantic import ir
 from ..semantic import types as T
 
 
-def reachable_functions(module: ir.Module, entry: ir.Function) -> list[ir.Function]:
+class BodyNodes:
+    """ir.walk() of each function body, made once: the collectors of a pass all read them."""
+
+    def __init__(self):
+        self._lists: dict[int, tuple[ir.Block, list]] = {}
+
+    def __call__(self, fn: ir.Function) -> list:
+        body = fn.body
+        got = self._lists.get(id(body))
+        if got is None or got[0] is not body:
+            got = self._lists[id(body)] = (body, list(ir.walk(body)))
+        return got[1]
+
+
+def _walker(nodes: BodyNodes | None):
+    return nodes if nodes is not None else (lambda fn: ir.walk(fn.body))
+
+
+def reachable_functions(module: ir.Module, entry: ir.Function,
+                        nodes: BodyNodes | None = None) -> list[ir.Function]:
     """Functions the entry calls, in an order where every callee comes before its callers."""
-    by_uid = {f.decl.uid: f for f in module.functions}
+    nodes = _walker(nodes)
+    by_uid = module.functions_by_uid
     order: list[ir.Function] = []
     state: dict[int, int] = {}
-    stack = [(entry, iter(_callees(entry)))]
+    stack = [(entry, iter(_callees(entry, nodes)))]
     state[entry.decl.uid] = 1
     while stack:
         fn, it = stack[-1]
@@ -28,27 +48,30 @@ def reachable_functions(module: ir.Module, entry: ir.Function) -> list[ir.Functi
         target = by_uid.get(callee.uid)
         if target is not None and not state.get(callee.uid):
             state[callee.uid] = 1
-            stack.append((target, iter(_callees(target))))
+            stack.append((target, iter(_callees(target, nodes))))
     return order
 
 
-def _callees(fn: ir.Function):
+def _callees(fn: ir.Function, nodes):
     seen = set()
-    for n in ir.walk(fn.body):
+    for n in nodes(fn):
         if isinstance(n, ir.Call) and n.func.uid not in seen:
             seen.add(n.func.uid)
             yield n.func
 
 
-def used_globals(functions: list[ir.Function], module: ir.Module) -> list[ir.Variable]:
+def used_globals(functions: list[ir.Function], module: ir.Module,
+                 nodes: BodyNodes | None = None) -> list[ir.Variable]:
     """The module's globals the functions read or write, in declaration order."""
-    globals_ = {g.var.uid for g in module.globals}
-    seen, out = set(), []
+    nodes = _walker(nodes)
+    globals_ = module.global_order
+    seen = set()
     for fn in functions:
-        for n in ir.walk(fn.body):
+        for n in nodes(fn):
             if isinstance(n, ir.VarRef) and n.var.uid in globals_ and n.var.uid not in seen:
                 seen.add(n.var.uid)
-    return [g.var for g in module.globals if g.var.uid in seen]
+    by_uid = module.globals_by_uid
+    return [by_uid[uid].var for uid in sorted(seen, key=globals_.__getitem__)]
 
 
 def _types_in(t: T.Type):
@@ -78,12 +101,14 @@ def structs_in_order(types: list[T.Type]) -> list[T.Struct]:
     return out
 
 
-def types_used(functions: list[ir.Function], globals_: list[ir.Variable]) -> list[T.Type]:
+def types_used(functions: list[ir.Function], globals_: list[ir.Variable],
+               nodes: BodyNodes | None = None) -> list[T.Type]:
+    nodes = _walker(nodes)
     types = [g.type for g in globals_]
     for fn in functions:
         types.append(fn.decl.return_type)
         types += [p.type for p in fn.decl.params]
-        for n in ir.walk(fn.body):
+        for n in nodes(fn):
             if isinstance(n, ir.Expr):
                 types.append(n.type)
             elif isinstance(n, ir.Local):

@@ -43,10 +43,12 @@ def _texture_of_sampler(effect: Effect, name: str) -> str | None:
     return None
 
 
-def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_name) -> dict[tuple, SamplerBinding]:
+def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_name,
+                     nodes=None) -> dict[tuple, SamplerBinding]:
+    """nodes: a collect.BodyNodes, when the caller has walked the function bodies already."""
     out: dict[tuple, SamplerBinding] = {}
     for fn in functions:
-        for n in ir.walk(fn.body):
+        for n in (nodes(fn) if nodes is not None else ir.walk(fn.body)):
             if isinstance(n, ir.IntrinsicCall) and n.name.startswith("tex") and n.args:
                 var = _root_var(n.args[0])
                 if var is None or var.storage != "global":

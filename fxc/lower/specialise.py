@@ -15,7 +15,7 @@ from ..semantic import types as T
 
 def find_entry(module: ir.Module, binding: ShaderBinding) -> ir.Function | None:
     """The overload of the entry point whose uniform parameters the binding fills."""
-    for f in module.functions:
+    for f in module.functions_by_name.get(binding.entry, ()):
         if f.decl.name == binding.entry and \
                 sum(1 for p in f.decl.params if "uniform" in p.modifiers) == len(binding.args):
             return f

@@ -7,7 +7,8 @@ resolved to symbols, so no later stage repeats a decision the checker made.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+from functools import cached_property
 
 from ..source import Span
 from . import types as T
@@ -319,24 +320,70 @@ class Module:
     structs: tuple[T.Struct, ...]
 
     def function(self, decl: FunctionDecl) -> Function | None:
-        return next((f for f in self.functions if f.decl.uid == decl.uid), None)
+        return self.functions_by_uid.get(decl.uid)
 
+    # Indexes, made on first use (the lowering of each pass asks them; a scan per pass would make
+    # an effect with many passes and many globals quadratic).  cached_property keeps them in the
+    # instance's __dict__: no field, no part of == or hash.
+
+    @cached_property
+    def functions_by_uid(self) -> dict[int, Function]:
+        out: dict[int, Function] = {}
+        for f in self.functions:
+            out.setdefault(f.decl.uid, f)
+        return out
+
+    @cached_property
+    def functions_by_name(self) -> dict[str, list[Function]]:
+        """The overloads of each function name, in declaration order."""
+        out: dict[str, list[Function]] = {}
+        for f in self.functions:
+            out.setdefault(f.decl.name, []).append(f)
+        return out
+
+    @cached_property
+    def globals_by_uid(self) -> dict[int, Global]:
+        return {g.var.uid: g for g in self.globals}
+
+    @cached_property
+    def globals_by_name(self) -> dict[str, Variable]:
+        return {g.var.name: g.var for g in self.globals}
+
+    @cached_property
+    def global_order(self) -> dict[int, int]:
+        """A global's place in declaration order, by uid."""
+        return {g.var.uid: k for k, g in enumerate(self.globals)}
+
+
+
+_NOT_WALKED = ("type", "span", "var", "func", "resolved", "decl")
+_WALKED: dict[type, tuple[str, ...]] = {}
+
+
+def _walked(cls: type) -> tuple[str, ...]:
+    """The fields of an IR class that walk() looks into, in declaration order."""
+    names = _WALKED.get(cls)
+    if names is None:
+        names = _WALKED[cls] = tuple(f.name for f in fields(cls) if f.name not in _NOT_WALKED) \
+            if hasattr(cls, "__dataclass_fields__") else ()
+    return names
 
 
 def walk(node):
     """Every IR expression and statement under node (itself included), without recursion."""
     stack = [node]
+    pop, push = stack.pop, stack.append
+    nodes, items = (Expr, Stmt, Case, Block), (Expr, Stmt, Case)
     while stack:
-        n = stack.pop()
+        n = pop()
         yield n
-        for name in getattr(n, "__dataclass_fields__", ()):
-            if name in ("type", "span", "var", "func", "resolved", "decl"):
-                continue
+        cls = n.__class__
+        for name in _WALKED.get(cls) or _walked(cls):
             v = getattr(n, name)
-            if isinstance(v, (Expr, Stmt, Case, Block)):
-                stack.append(v)
+            if isinstance(v, nodes):
+                push(v)
             elif isinstance(v, tuple):
-                stack.extend(x for x in v if isinstance(x, (Expr, Stmt, Case)))
+                stack.extend(x for x in v if isinstance(x, items))
 
 
 def transform(node, fn):
@@ -348,18 +395,17 @@ def transform(node, fn):
         if not isinstance(n, (Expr, Stmt, Case)):
             return n
         changes = {}
-        for f in dataclasses.fields(n):
-            if f.name in ("type", "span", "var", "func", "resolved", "decl"):
-                continue
-            v = getattr(n, f.name)
+        cls = n.__class__
+        for name in _WALKED.get(cls) or _walked(cls):
+            v = getattr(n, name)
             if isinstance(v, (Expr, Stmt, Case)):
                 nv = visit(v)
                 if nv is not v:
-                    changes[f.name] = nv
+                    changes[name] = nv
             elif isinstance(v, tuple) and any(isinstance(x, (Expr, Stmt, Case)) for x in v):
                 nv = tuple(visit(x) for x in v)
                 if any(a is not b for a, b in zip(nv, v)):
-                    changes[f.name] = nv
+                    changes[name] = nv
         if changes:
             n = dataclasses.replace(n, **changes)
         if isinstance(n, Expr):

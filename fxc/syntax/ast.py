@@ -487,21 +487,24 @@ def walk(node: Node) -> Iterator[Node]:
 
 def node_deeper_than(node: Node, limit: int) -> Node | None:
     """None when no node lies more than `limit` levels below `node` (which is level 1); else the
-    first node, in source order, at level `limit` with nodes below it.  No recursion."""
-    stack = [(node, 1)]
-    while stack:
-        n, depth = stack.pop()
-        below = []
-        for name in _compared(n.__class__):
-            v = getattr(n, name)
-            if isinstance(v, Node):
-                below.append(v)
-            elif isinstance(v, tuple):
-                below += [x for x in v if isinstance(x, Node)]
-        if below:
-            if depth >= limit:
+    first node, in source order, at level `limit` with nodes below it.  No recursion: the tree is
+    walked a level at a time, each level in source order."""
+    level = [node]
+    for depth in range(1, limit + 1):
+        below: list = []
+        for n in level:
+            size = len(below)
+            for name in _compared(n.__class__):
+                v = getattr(n, name)
+                if isinstance(v, Node):
+                    below.append(v)
+                elif isinstance(v, tuple):
+                    below += [x for x in v if isinstance(x, Node)]
+            if depth == limit and len(below) > size:
                 return n
-            stack += [(x, depth + 1) for x in reversed(below)]
+        if not below:
+            return None
+        level = below
     return None
 
 

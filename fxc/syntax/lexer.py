@@ -12,8 +12,6 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from lark import Token
-
 from .. import tokens as T
 from ..diagnostics import Diagnostics, Note
 from ..tokens import PPToken
@@ -120,10 +118,13 @@ class LexTables:
 # ---------------------------------------------------------------------------- the lexer
 
 
-def _make(type_: str, text: str, first: int, last: int) -> Token:
-    """A Lark token whose positions are indexes into the preprocessor's token list."""
-    return Token(type_, text, start_pos=first, line=first, column=0,
-                 end_line=last, end_column=0, end_pos=last + 1)
+# A parser token is a tuple (terminal name, text, first, last): first and last are the indexes of
+# its first and last token in the preprocessor's list (they differ only for an asm block).
+ParserToken = tuple[str, str, int, int]
+
+
+def _make(type_: str, text: str, first: int, last: int) -> ParserToken:
+    return (type_, text, first, last)
 
 
 class Lexer:
@@ -138,8 +139,8 @@ class Lexer:
     def is_user_type(self, name: str) -> bool:
         return any(name in s for s in self.scopes)
 
-    def tokens(self) -> list[Token]:
-        out: list[Token] = []
+    def tokens(self) -> list[ParserToken]:
+        out: list[ParserToken] = []
         pp = self.pp
         tables = self.tables
         pending_typedefs: dict[int, list[str]] = {}
@@ -174,13 +175,13 @@ class Lexer:
                 elif ttype == "TYPEDEF":
                     end, names = self._typedef_names(i)
                     pending_typedefs.setdefault(end, []).extend(names)
-                out.append(_make(ttype, text, i, i))
+                out.append((ttype, text, i, i))
             elif kind == T.NUMBER:
                 out.append(self._number(tok, i))
-                ttype = out[-1].type
+                ttype = out[-1][0]
             elif kind == T.STRING:
                 ttype = "STRING"
-                out.append(_make(ttype, text, i, i))
+                out.append((ttype, text, i, i))
             elif kind == T.PUNCT:
                 if text == ">>" and self.template_depth > 0:
                     out.append(_make("MORETHAN", ">", i, i))
@@ -214,11 +215,11 @@ class Lexer:
                         return []
                 elif ttype in ("RPAR", "RSQB", "RBRACE"):
                     nesting = max(0, nesting - 1)
-                out.append(_make(ttype, text, i, i))
+                out.append((ttype, text, i, i))
             elif kind == T.PRAGMA:
                 if depth == 0:
                     ttype = "PRAGMA"
-                    out.append(_make(ttype, text, i, i))
+                    out.append((ttype, text, i, i))
                 else:
                     self.diags.warning(
                         "pragma-ignored", f"'#pragma {text}' inside a declaration has no effect",
@@ -247,7 +248,7 @@ class Lexer:
             i += 1
         return out
 
-    def _number(self, tok: PPToken, i: int) -> Token:
+    def _number(self, tok: PPToken, i: int) -> ParserToken:
         text = tok.text
         m = INT_RE.match(text)
         if m:
@@ -266,7 +267,7 @@ class Lexer:
         self.bad_tokens.add(i)
         return _make("INT", "0", i, i)
 
-    def _asm_block(self, i: int, out: list[Token]) -> int:
+    def _asm_block(self, i: int, out: list[ParserToken]) -> int:
         """`asm { ... }` becomes one token; returns the index after the closing brace."""
         pp = self.pp
         j, depth = i + 1, 0
