@@ -30,6 +30,7 @@ import re
 from typing import Callable, Mapping, Sequence
 
 from .diagnostics import Diagnostics, Note
+from .paths import Confinement
 from .source import SourceFile, SourceManager, Span
 from .tokens import CHAR, IDENT, NUMBER, OTHER, PRAGMA, PUNCT, STRING, Expansion, PPToken
 
@@ -597,10 +598,11 @@ class _Preprocessor:
 
     def __init__(self, sources: SourceManager, diags: Diagnostics, include_dirs: Sequence[str],
                  max_include_depth: int, max_expansion_tokens: int, max_includes: int,
-                 max_output_tokens: int):
+                 max_output_tokens: int, confinement: Confinement | None = None):
         self.sources = sources
         self.diags = diags
         self.include_dirs = list(include_dirs)
+        self.confinement = confinement
         self.max_include_depth = max_include_depth
         self.max_expansion_tokens = max_expansion_tokens
         self.budget = max_expansion_tokens
@@ -1033,7 +1035,10 @@ class _Preprocessor:
         if found is None:
             return
         name, name_span = found
-        path, looked_in = self._resolve(name, fs.file)
+        path, looked_in, refused = self._resolve(name, fs.file)
+        if path is None and refused is not None:
+            self.diags.error("pp-include-refused", f'cannot include "{name}": {refused}', name_span)
+            return
         if path is None:
             where = f" (looked in: {', '.join(looked_in)})" if looked_in else ""
             self.diags.error("pp-include-not-found", f'cannot open include file "{name}"{where}',
@@ -1096,18 +1101,31 @@ class _Preprocessor:
                          first.span.to(toks[-1].span) if first else self._head(line))
         return None
 
-    def _resolve(self, name: str, includer: SourceFile) -> tuple[str | None, list[str]]:
-        """The path an include name refers to, and the directories searched."""
+    def _resolve(self, name: str, includer: SourceFile) -> tuple[str | None, list[str], str | None]:
+        """The path an include name refers to, the directories searched, and why the file it
+        names may not be opened (fxc.paths: outside the effect's tree and the -I directories)."""
         rel = _SEPARATORS.sub("/", name)
         if os.path.isabs(rel):
-            return self._find(os.sep, rel.lstrip("/")), []
-        here = os.path.dirname(includer.path) or "."
-        dirs = [here] + [d for d in self.include_dirs if d != here]
+            dirs, shown = [os.sep], []
+            rel = rel.lstrip("/")
+        else:
+            here = os.path.dirname(includer.path) or "."
+            dirs = shown = [here] + [d for d in self.include_dirs if d != here]
+        refused = None
+        confinement = self.confinement
         for d in dirs:
+            if confinement is not None and not confinement.may_lead_inside(os.path.join(d, rel)):
+                # refused by its name alone: nothing outside the roots is even looked at
+                refused = refused or confinement.refusal(name, os.path.join(d, rel))
+                continue
             path = self._find(d, rel)
-            if path is not None:
-                return path, dirs
-        return None, dirs
+            if path is None:
+                continue
+            reason = confinement.refusal(name, path) if confinement is not None else None
+            if reason is None:
+                return path, shown, None
+            refused = refused or reason
+        return None, shown, refused
 
     def _find(self, directory: str, rel: str) -> str | None:
         """`directory/rel`, matching each component case-insensitively when needed."""
@@ -1282,15 +1300,22 @@ def preprocess(file: SourceFile, sources: SourceManager, diags: Diagnostics, *,
                max_include_depth: int = 200,
                max_expansion_tokens: int = 5_000_000,
                max_includes: int = 10_000,
-               max_output_tokens: int = 5_000_000) -> list[PPToken]:
+               max_output_tokens: int = 5_000_000,
+               allow_paths: Sequence[str] = (),
+               confinement: Confinement | None = None) -> list[PPToken]:
     """Preprocess `file` into tokens whose spans point into the original files.
 
     `defines` are `-D` macros (NAME -> replacement text; NAME may be `F(x)`), defined in a
     synthetic "<command line>" file so their definitions have real spans.  The limits bound the
     work any input can cause; passing one reports an error and ends preprocessing.
+
+    `#include` opens only files inside `file`'s directory tree, the `include_dirs` and the
+    `allow_paths` (directories or files the user allowed); `confinement` replaces that rule.
     """
+    if confinement is None:
+        confinement = Confinement.for_effect(file.path, include_dirs, allow_paths)
     pp = _Preprocessor(sources, diags, include_dirs, max_include_depth, max_expansion_tokens,
-                       max_includes, max_output_tokens)
+                       max_includes, max_output_tokens, confinement)
     # Preprocessing makes many small objects and no reference cycles, and the cyclic collector's
     # passes over them would cost about half as much again as making them.
     collecting = gc.isenabled()

@@ -9,11 +9,18 @@ expects.
 from __future__ import annotations
 
 import bisect
+import errno
 import os
 import re
 from dataclasses import dataclass, field
 
 _LINE_BREAK = re.compile(r"\r\n|\r|\n")
+
+# The largest file fxc reads.  A 10 MB effect compiles in time about proportional to its size
+# (bench/large_input.py) but needs about 170 MB of memory per MB of code; the preprocessor's
+# output limit (5,000,000 tokens, some 20 MB of dense code) ends larger compiles with a diagnostic,
+# and this bound keeps a huge file (of comments, say) from being read at all.
+MAX_FILE_BYTES = 64 << 20
 
 
 class SourceFile:
@@ -129,12 +136,17 @@ class SourceManager:
         return f
 
     def load(self, path: str) -> SourceFile:
-        """Read and decode a file (OSError propagates to the caller, who reports it)."""
+        """Read and decode a file (OSError propagates to the caller, who reports it; a file of
+        more than MAX_FILE_BYTES is refused unread, as EFBIG)."""
         key = os.path.normpath(os.path.abspath(path))
         f = self._by_path.get(key)
         if f is None:
             with open(path, "rb") as fh:
-                text = decode(fh.read())
+                size = os.fstat(fh.fileno()).st_size
+                if size > MAX_FILE_BYTES:
+                    raise OSError(errno.EFBIG, f"file too large ({size} bytes; fxc reads effects of at most "
+                                  f"{MAX_FILE_BYTES >> 20} MiB)", path)
+                text = decode(fh.read(size + 1) if size else fh.read(MAX_FILE_BYTES + 1))  # pipes report 0
             f = SourceFile(len(self.files), key, text, path)
             self.files.append(f)
             self._by_path[key] = f

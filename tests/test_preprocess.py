@@ -611,7 +611,8 @@ def test_include_search_order(tmp_path):
 def test_include_with_backslashes_and_case_insensitive_match(tmp_path):
     files = {"fx/main.fx": '#include <include\\\\Quad.fxh>\n#include "..\\common\\X.FXH"\n#include "INCLUDE/quad.FXH"',
              "fx/include/quad.fxh": "#pragma once\nquad", "common/x.fxh": "x"}
-    toks, diags = run_files(tmp_path, files, "fx/main.fx")
+    # `..\common` leaves fx/: allowed here explicitly (tests/test_paths.py tests the refusal)
+    toks, diags = run_files(tmp_path, files, "fx/main.fx", allow_paths=[str(tmp_path / "common")])
     assert diags == [] and [t.text for t in toks] == ["quad", "x"]
 
 

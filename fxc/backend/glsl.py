@@ -34,14 +34,28 @@ SWIZZLE = "xyzw"
 
 
 def _balanced(text: str) -> bool:
-    """True when text's parentheses pair up on their own (so "(a) + (b)" is not one group)."""
+    """True when text's parentheses pair up on their own (so "(a) + (b)" is not one group) and
+    it has no comma outside them (so "a, b", a comma expression, keeps its parentheses)."""
     depth = 0
     for c in text:
         depth += c == "("
         depth -= c == ")"
-        if depth < 0:
+        if depth < 0 or (depth == 0 and c == ","):
             return False
     return depth == 0
+
+
+def _same_shape(a: T.Type, b: T.Type | None) -> bool:
+    """Scalars (or one-component vectors), vectors of one size or matrices of one size
+    (component types aside)."""
+    if isinstance(a, (T.Scalar, T.Vector)) and isinstance(b, (T.Scalar, T.Vector)) and \
+            T.components(a) == T.components(b) == 1:
+        return True
+    if isinstance(a, T.Vector) and isinstance(b, T.Vector):
+        return a.size == b.size
+    if isinstance(a, T.Matrix) and isinstance(b, T.Matrix):
+        return (a.rows, a.cols) == (b.rows, b.cols)
+    return False
 
 
 class Unsupported(Exception):
@@ -53,11 +67,15 @@ class Unsupported(Exception):
         self.span = span
 
 
-def float_literal(v: float) -> str:
-    """A GLSL literal that reads back as exactly this 32-bit value."""
+def float_literal(v: float, constant: bool = False) -> str:
+    """A GLSL literal that reads back as exactly this 32-bit value.  NaN and infinity are bit
+    casts, which a GLSL constant expression (a `const` initialiser) may not call: there
+    (`constant`) they are divisions by zero, which glslang and drivers fold to the same values."""
     if math.isnan(v):
-        return "uintBitsToFloat(0x7fc00000u)"
+        return "(0.0 / 0.0)" if constant else "uintBitsToFloat(0x7fc00000u)"
     if math.isinf(v):
+        if constant:
+            return "(1.0 / 0.0)" if v > 0 else "(-1.0 / 0.0)"
         return "uintBitsToFloat(0x7f800000u)" if v > 0 else "uintBitsToFloat(0xff800000u)"
     v = struct.unpack("f", struct.pack("f", v))[0]
     text = repr(float(v))
@@ -158,7 +176,8 @@ class Emitter:
         method = getattr(self, "e_" + type(e).__name__)
         return method(e)
 
-    def literal(self, value, t: T.Type) -> str:
+    def literal(self, value, t: T.Type, constant: bool = False) -> str:
+        """A constant value in GLSL; `constant`: as a `const` initialiser (see float_literal)."""
         if isinstance(t, T.Scalar):
             k = t.kind
             if k is Kind.BOOL:
@@ -167,21 +186,21 @@ class Emitter:
                 if k in T.UNSIGNED_KINDS:
                     return f"{int(value) & 0xFFFFFFFF}u"
                 return str(int(value))
-            return float_literal(float(value))
+            return float_literal(float(value), constant)
         if isinstance(t, T.Vector):
-            comps = [self.literal(c, T.Scalar(t.kind)) for c in value]
+            comps = [self.literal(c, T.Scalar(t.kind), constant) for c in value]
             if t.size == 1:
                 return comps[0]
             if len(set(comps)) == 1:
                 return f"{self.type(t)}({comps[0]})"
             return f"{self.type(t)}({', '.join(comps)})"
         if isinstance(t, T.Matrix):
-            comps = [self.literal(c, T.Scalar(t.kind)) for row in value for c in row]
+            comps = [self.literal(c, T.Scalar(t.kind), constant) for row in value for c in row]
             return f"{self.type(t)}({', '.join(comps)})"
         if isinstance(t, T.Array):
-            return f"{self.type(t)}({', '.join(self.literal(v, t.element) for v in value)})"
+            return f"{self.type(t)}({', '.join(self.literal(v, t.element, constant) for v in value)})"
         if isinstance(t, T.Struct):
-            return f"{self.type(t)}({', '.join(self.literal(v, f.type) for v, f in zip(value, t.fields))})"
+            return f"{self.type(t)}({', '.join(self.literal(v, f.type, constant) for v, f in zip(value, t.fields))})"
         raise Unsupported(f"a constant of type '{t}' has no GLSL form")
 
     def e_Const(self, e: ir.Const):
@@ -304,8 +323,11 @@ class Emitter:
     def e_Convert(self, e: ir.Convert):
         src, dst = e.operand.type, e.type
         if isinstance(e.operand, ir.Const) and T.is_flat_numeric(src) and T.is_flat_numeric(dst):
-            from ..semantic.fold import convert
-            return self.e_Const(ir.Const(dst, convert(e.operand.value, src, dst)))
+            from ..semantic.fold import NotConstant, convert
+            try:
+                return self.e_Const(ir.Const(dst, convert(e.operand.value, src, dst)))
+            except NotConstant:   # an infinity or NaN to an integer: converted where it runs
+                pass
         if src == dst:
             return self._expr(e.operand)
         return self.convert_text(self.expr(e.operand, POSTFIX), src, dst, e.operand), PRIMARY
@@ -323,8 +345,8 @@ class Emitter:
             return text
         ss = T.shape_of(src)
         if T.is_scalarish(src):
-            if isinstance(src, (T.Vector, T.Matrix)) and T.components(src) == 1 and ss:
-                arg = f"{text}.x" if isinstance(src, T.Vector) else f"{text}[0][0]"
+            if isinstance(src, T.Matrix) and T.components(src) == 1 and ss:
+                arg = f"{text}[0][0]"   # (a float1 is a GLSL float already: no `.x`)
             if isinstance(dst, T.Matrix):
                 return f"{self.helper('splat_matrix', self.type(dst))}(float({arg}))"
             return f"{self.type(dst)}({arg})"
@@ -365,9 +387,13 @@ class Emitter:
     def aggregate(self, e: ir.Construct) -> str:
         """An array or struct from a flat list of leaves: regrouped element by element."""
         leaves = list(e.args)
-        if all(not T.is_flat_numeric(x.type) or x.type == self._element(e.type, k)
-               for k, x in enumerate(leaves)) and len(leaves) == self._count(e.type):
-            return f"{self.type(e.type)}({', '.join(self.expr(x, ASSIGN) for x in leaves)})"
+        elements = [self._element(e.type, k) for k in range(len(leaves))]
+        if all(not T.is_flat_numeric(x.type) or x.type == el or _same_shape(x.type, el)
+               for x, el in zip(leaves, elements)) and len(leaves) == self._count(e.type):
+            # one leaf per element, converted where its component type differs
+            args = [self.expr(x, ASSIGN) if not T.is_flat_numeric(x.type) or x.type == el
+                    else self.convert_text(self.expr(x, POSTFIX), x.type, el, x) for x, el in zip(leaves, elements)]
+            return f"{self.type(e.type)}({', '.join(args)})"
         comps: list[str] = []
         for x in leaves:
             n = T.components(x.type)
@@ -425,6 +451,8 @@ class Emitter:
         template = intrinsics.GLSL.get(name)
         if template is None:
             raise Unsupported(f"'{name}' is not supported by the GLSL back end", e.span)
+        if name == "abs" and T.kind_of(e.type) in T.UNSIGNED_KINDS:
+            return p[0]   # GLSL has no abs(uint): an unsigned value is its own absolute value
         if not template.startswith("@"):
             componentwise = any(spec.endswith(":A") for _, spec in e.resolved.intrinsic.generics)
             if componentwise and isinstance(e.type, T.Matrix) and any(isinstance(x.type, T.Matrix) for x in args):
@@ -444,10 +472,17 @@ class Emitter:
         if h in ("all", "any"):
             if scalar0:
                 return f"bool({a[0]})"
-            bt = "bvec" + str(T.components(args[0].type))
+            at = args[0].type
+            if isinstance(at, T.Matrix):  # no bvec9: row by row (GLSL column by column)
+                join = " || " if h == "any" else " && "
+                return "(" + join.join(f"{h}(bvec{at.cols}({p[0]}[{k}]))" for k in range(at.rows)) + ")"
+            bt = "bvec" + str(T.components(at))
             return f"{h}({bt}({a[0]}))"
         if h == "frexp":
             self.need(self.d.gpu_shader5, e, "frexp")
+        if h == "noise":  # texture fill shaders only (tx_1_0): Perlin noise, helpers.py
+            self.helper("perlin", "vec3")
+            return f"{self.helper('noise', t0)}({a[0]})"
         if h in ("fmod", "clip", "sincos", "modf", "frexp", "lit", "isfinite", "sign"):
             return f"{self.helper(h, t0)}({', '.join(a)})"
         if h == "dot":
@@ -457,9 +492,10 @@ class Emitter:
             return f"{self.helper('dot', t0, self.scalar(kind))}({a[0]}, {a[1]})"
         if h.startswith(("ddx_", "ddy_")):
             base = "dFdx" if h.startswith("ddx") else "dFdy"
-            if self.d.derivative_control:
-                return f"{base}{h[4:].capitalize()}({a[0]})"
-            return f"{base}({a[0]})"
+            fn = f"{base}{h[4:].capitalize()}" if self.d.derivative_control else base
+            if isinstance(args[0].type, T.Matrix):  # GLSL's derivatives take vectors: row by row
+                return f"{t0}({', '.join(f'{fn}({p[0]}[{k}])' for k in range(args[0].type.rows))})"
+            return f"{fn}({a[0]})"
         if h in ("asfloat", "asint", "asuint"):
             src = T.kind_of(args[0].type)
             if h == "asfloat":
@@ -476,7 +512,9 @@ class Emitter:
             fn = {"countbits": "bitCount", "firstbithigh": "findMSB", "firstbitlow": "findLSB",
                   "reversebits": "bitfieldReverse"}[h]
             text = f"{fn}({a[0]})"
-            return f"{self.type(e.type)}({text})" if h == "countbits" else text
+            # bitCount, findLSB and findMSB return int (vectors) in GLSL, for uint arguments too
+            wrap = h == "countbits" or (h != "reversebits" and T.kind_of(e.type) in T.UNSIGNED_KINDS)
+            return f"{self.type(e.type)}({text})" if wrap else text
         if h in ("f16tof32", "f32tof16"):
             if not scalar0:
                 raise Unsupported(f"vector '{h}' is not supported by the GLSL back end", e.span)
@@ -519,7 +557,7 @@ class Emitter:
             if root.var.storage == "global":
                 b = self.p.samplers.get((root.var.uid, None))
                 if b is not None:
-                    return b.name + index
+                    return glsl_name(b.name) + index   # as stage.py declares it
             return self.var_name(root.var) + index
         raise Unsupported("this sampler expression is not supported by the GLSL back end", x.span)
 
@@ -564,7 +602,7 @@ class Emitter:
         a = [self.expr(x, ASSIGN) for x in e.args]
         svar = e.args[0].var if e.args and isinstance(e.args[0], ir.VarRef) and isinstance(e.args[0].type, T.Sampler) else None
         b = self.p.samplers.get((tvar.uid, svar.uid if svar else None))
-        s = b.name if b is not None else glsl_name(tvar.name)
+        s = glsl_name(b.name) if b is not None else glsl_name(tvar.name)
         name = e.name
         rest = a[1:] if svar is not None else a
         if name == "Sample":
@@ -615,6 +653,8 @@ class Emitter:
     def body(self, s: ir.Stmt):
         if isinstance(s, ir.Block):
             self.s_Block(s)
+        elif isinstance(s, ir.For) and s.init:
+            self.s_Block(ir.Block((s,)))  # the loop variable is declared before the loop: two statements
         else:
             self.depth += 1
             self.stmt(s)

@@ -25,8 +25,37 @@ def _ivec(t: str) -> str:
     return "ivec" + t[-1]
 
 
+def _matrix_helper(name: str, t: str) -> tuple[str, str] | None:
+    """The component-wise helpers on a matrix type: GLSL's built-ins take vectors, and `*` of
+    two matrices is a matrix product, so they work column by column (an HLSL row each)."""
+    cols, rows = _mat_shape(t)
+    col = f"vec{rows}"
+    each = range(cols)
+    if name == "fmod":
+        body = f"    return {t}(" + ", ".join(f"a[{k}] - b[{k}] * trunc(a[{k}] / b[{k}])" for k in each) + ");"
+        return "fxc_fmod", f"{t} fxc_fmod({t} a, {t} b)\n{{\n{body}\n}}"
+    if name == "modf":
+        body = f"    return {t}(" + ", ".join(f"modf(x[{k}], ip[{k}])" for k in each) + ");"
+        return "fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n{body}\n}}"
+    if name == "frexp":
+        body = f"    {t} m;\n    ivec{rows} ie;\n" + "".join(
+            f"    m[{k}] = frexp(x[{k}], ie);\n    e[{k}] = {col}(ie);\n" for k in each) + "    return m;"
+        return "fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n{body}\n}}"
+    if name == "sincos":
+        body = "".join(f"    s[{k}] = sin(x[{k}]);\n    c[{k}] = cos(x[{k}]);\n" for k in each)
+        return "fxc_sincos", f"void fxc_sincos({t} x, out {t} s, out {t} c)\n{{\n{body}}}"
+    if name == "clip":
+        test = " || ".join(f"any(lessThan(x[{k}], {col}(0.0)))" for k in each)
+        return "fxc_clip", f"void fxc_clip({t} x)\n{{\n    if ({test})\n        discard;\n}}"
+    return None
+
+
 def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
     """(GLSL function name, its definition) for helper `name` on GLSL type t."""
+    if t.startswith("mat"):
+        found = _matrix_helper(name, t)
+        if found is not None:
+            return found
     z = _zero(t)
     defs = {  # built lazily: only the requested entry is formatted for t
 
@@ -47,13 +76,77 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
         "isfinite": lambda: ("fxc_isfinite", f"{_bvec(t)} fxc_isfinite({t} x)\n{{\n"
                      + ("    return !isinf(x) && !isnan(x);\n}" if t == "float" else
                         f"    return not({_bvec(t)}(uvec{t[-1]}(isinf(x)) | uvec{t[-1]}(isnan(x))));\n}}")),
-        "sign": lambda: ("fxc_sign", f"{_ivec(t)} fxc_sign({t} x)\n{{\n    return {_ivec(t)}(sign(x));\n}}"),
+        "sign": lambda: ("fxc_sign", f"{_ivec(t)} fxc_sign({t} x)\n{{\n    return "
+                 + (f"{_ivec(t)}(sign(x));" if not t.startswith("u") else   # no sign(uint) in GLSL
+                    "int(x != 0u);" if t == "uint" else f"{_ivec(t)}(notEqual(x, {t}(0u)));") + "\n}"),
         "dot": lambda: ("fxc_dot", f"{extra} fxc_dot({t} a, {t} b)\n{{\n    {t} p = a * b;\n    return "
                 + (" + ".join(f"p[{k}]" for k in range(int(t[-1]))) if t[-1].isdigit() else "p") + ";\n}"),
+        "noise": lambda: ("fxc_noise", f"float fxc_noise({t} x)\n{{\n    return fxc_perlin({_TO_VEC3[t]});\n}}"),
+        "perlin": lambda: ("fxc_perlin", _PERLIN),
         "splat_matrix": lambda: ("fxc_splat_" + t, f"{t} fxc_splat_{t}(float x)\n{{\n    return {t}("
                          + ", ".join("x" for _ in range(_mat_components(t))) + ");\n}"),
     }
     return defs[name]()
+
+
+# noise(x) of texture fill shaders: Ken Perlin's improved noise (2002) of x's first three
+# components, with his permutation; values in [-1, 1], 0 at integer points.
+_PERLIN_PERMUTATION = (
+    151, 160, 137, 91, 90, 15, 131, 13, 201, 95, 96, 53, 194, 233, 7, 225, 140, 36, 103, 30, 69, 142, 8, 99, 37, 240,
+    21, 10, 23, 190, 6, 148, 247, 120, 234, 75, 0, 26, 197, 62, 94, 252, 219, 203, 117, 35, 11, 32, 57, 177, 33, 88,
+    237, 149, 56, 87, 174, 20, 125, 136, 171, 168, 68, 175, 74, 165, 71, 134, 139, 48, 27, 166, 77, 146, 158, 231, 83,
+    111, 229, 122, 60, 211, 133, 230, 220, 105, 92, 41, 55, 46, 245, 40, 244, 102, 143, 54, 65, 25, 63, 161, 1, 216,
+    80, 73, 209, 76, 132, 187, 208, 89, 18, 169, 200, 196, 135, 130, 116, 188, 159, 86, 164, 100, 109, 198, 173, 186,
+    3, 64, 52, 217, 226, 250, 124, 123, 5, 202, 38, 147, 118, 126, 255, 82, 85, 212, 207, 206, 59, 227, 47, 16, 58,
+    17, 182, 189, 28, 42, 223, 183, 170, 213, 119, 248, 152, 2, 44, 154, 163, 70, 221, 153, 101, 155, 167, 43, 172, 9,
+    129, 22, 39, 253, 19, 98, 108, 110, 79, 113, 224, 232, 178, 185, 112, 104, 218, 246, 97, 228, 251, 34, 242, 193,
+    238, 210, 144, 12, 191, 179, 162, 241, 81, 51, 145, 235, 249, 14, 239, 107, 49, 192, 214, 31, 181, 199, 106, 157,
+    184, 84, 204, 176, 115, 121, 50, 45, 127, 4, 150, 254, 138, 236, 205, 93, 222, 114, 67, 29, 24, 72, 243, 141, 128,
+    195, 78, 66, 215, 61, 156, 180)
+_TO_VEC3 = {"float": "vec3(x, 0.0, 0.0)", "vec2": "vec3(x, 0.0)", "vec3": "x", "vec4": "x.xyz"}
+_PERLIN = f"""const int fxc_perlin_p[256] = int[256]({", ".join(map(str, _PERLIN_PERMUTATION))});
+int fxc_perlin_hash(int i)
+{{
+    return fxc_perlin_p[i & 255];
+}}
+float fxc_perlin_grad(int h, vec3 p)
+{{
+    h &= 15;
+    float u = h < 8 ? p.x : p.y;
+    float v = h < 4 ? p.y : (h == 12 || h == 14 ? p.x : p.z);
+    return ((h & 1) == 0 ? u : -u) + ((h & 2) == 0 ? v : -v);
+}}
+float fxc_perlin(vec3 q)
+{{
+    vec3 c = floor(q);
+    ivec3 i = ivec3(c);
+    vec3 f = q - c;
+    vec3 w = f * f * f * (f * (f * 6.0 - 15.0) + 10.0);
+    int a = fxc_perlin_hash(i.x) + i.y;
+    int b = fxc_perlin_hash(i.x + 1) + i.y;
+    int aa = fxc_perlin_hash(a) + i.z;
+    int ab = fxc_perlin_hash(a + 1) + i.z;
+    int ba = fxc_perlin_hash(b) + i.z;
+    int bb = fxc_perlin_hash(b + 1) + i.z;
+    float x00 = mix(fxc_perlin_grad(fxc_perlin_hash(aa), f),
+                    fxc_perlin_grad(fxc_perlin_hash(ba), f - vec3(1.0, 0.0, 0.0)), w.x);
+    float x10 = mix(fxc_perlin_grad(fxc_perlin_hash(ab), f - vec3(0.0, 1.0, 0.0)),
+                    fxc_perlin_grad(fxc_perlin_hash(bb), f - vec3(1.0, 1.0, 0.0)), w.x);
+    float x01 = mix(fxc_perlin_grad(fxc_perlin_hash(aa + 1), f - vec3(0.0, 0.0, 1.0)),
+                    fxc_perlin_grad(fxc_perlin_hash(ba + 1), f - vec3(1.0, 0.0, 1.0)), w.x);
+    float x11 = mix(fxc_perlin_grad(fxc_perlin_hash(ab + 1), f - vec3(0.0, 1.0, 1.0)),
+                    fxc_perlin_grad(fxc_perlin_hash(bb + 1), f - vec3(1.0, 1.0, 1.0)), w.x);
+    return mix(mix(x00, x10, w.y), mix(x01, x11, w.y), w.z);
+}}"""
+
+
+def _mat_shape(t: str) -> tuple[int, int]:
+    """(columns, rows) of a GLSL matrix type name."""
+    dims = t[3:]
+    if "x" in dims:
+        c, r = dims.split("x")
+        return int(c), int(r)
+    return int(dims), int(dims)
 
 
 def _mat_components(t: str) -> int:

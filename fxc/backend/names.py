@@ -26,12 +26,28 @@ faceforward reflect refract matrixCompMult outerProduct transpose determinant in
 lessThanEqual greaterThan greaterThanEqual equal notEqual any all not textureSize textureLod
 textureProj textureGrad textureOffset texelFetch textureGather dFdx dFdy fwidth bitCount findMSB
 findLSB bitfieldReverse packHalf2x16 unpackHalf2x16 modf sinh cosh tanh asinh acosh atanh
+noise1 noise2 noise3 noise4 packUnorm2x16 packSnorm2x16 packUnorm4x8 packSnorm4x8 unpackUnorm2x16
+unpackSnorm2x16 unpackUnorm4x8 unpackSnorm4x8 packDouble2x32 unpackDouble2x32 bitfieldExtract
+bitfieldInsert uaddCarry usubBorrow umulExtended imulExtended textureQueryLod textureQueryLevels
+textureSamples textureProjOffset textureLodOffset textureProjLod textureProjLodOffset texelFetchOffset
+textureGradOffset textureProjGrad textureProjGradOffset textureGatherOffset textureGatherOffsets
+dFdxFine dFdyFine dFdxCoarse dFdyCoarse fwidthFine fwidthCoarse interpolateAtCentroid interpolateAtSample
+interpolateAtOffset EmitVertex EndPrimitive EmitStreamVertex EndStreamPrimitive barrier memoryBarrier
+groupMemoryBarrier imageLoad imageStore imageSize atomicAdd atomicMin atomicMax atomicAnd atomicOr
+atomicXor atomicExchange atomicCompSwap atomicCounter atomicCounterIncrement atomicCounterDecrement
+texture1D texture2D texture3D textureCube shadow1D shadow2D texture2DLod texture2DProj
 """.split())
 
 
 def glsl_name(name: str) -> str:
-    """A user identifier as GLSL may spell it."""
+    """A user identifier as GLSL may spell it.
+
+    Names GLSL reserves (keywords, built-ins, `gl_*`, any `__`) and names in fxc's own prefixes
+    become `u_` + the name with every `_` written `1_`: no `__` is left, and the mapping is
+    one-to-one (the `1` before each `_` can be taken away again), so two user names never meet.
+    Names starting with `u_` are renamed too, so no name kept as it is looks like a renamed one:
+    `input` -> `u_input`, `u_input` -> `u_u1_input`, `a__b` -> `u_a1_1_b`."""
     if name in GLSL_RESERVED or name.startswith("gl_") or "__" in name or \
-            name.startswith(("fxc_", "a_", "v_", "o_")):
-        return "u_" + name.replace("__", "_x_")
+            name.startswith(("fxc_", "a_", "v_", "o_", "u_")):
+        return "u_" + name.replace("_", "1_")
     return name

@@ -38,7 +38,7 @@ class StageWriter(Emitter):
         out += self.uniform_lines()
         out += self.interface_lines()
         for g in p.consts:
-            value = self.literal(g.value, g.var.type) if g.value is not None else None
+            value = self.literal(g.value, g.var.type, constant=True) if g.value is not None else None
             if value is None:
                 raise Unsupported(f"constant '{g.var.name}' has no constant value", g.var.span)
             out.append(f"const {self.decl(g.var.type, self.names[g.var.uid])} = {value};")

@@ -80,8 +80,8 @@ def _fdiv(a: float, b: float) -> float:
 
 
 def _fmod(a: float, b: float) -> float:
-    if b == 0:
-        return math.nan
+    if b == 0 or math.isinf(a) or math.isnan(a) or math.isnan(b):
+        return math.nan   # (math.fmod raises for an infinite dividend)
     return math.fmod(a, b)
 
 
@@ -198,5 +198,9 @@ class Folder:
 
 
 def fold(e: ir.Expr, consts: Mapping[int, object]):
-    """The value of e, or NotConstant."""
-    return Folder(consts).fold(e)
+    """The value of e, or NotConstant (also where Python's arithmetic gives up: a domain error,
+    an infinity converted to an integer, ...: the value is then computed where the code runs)."""
+    try:
+        return Folder(consts).fold(e)
+    except (ValueError, ZeroDivisionError, OverflowError):
+        raise NotConstant() from None
