@@ -7,6 +7,7 @@ Exit codes: 0 clean (warnings allowed), 1 errors in the input, 2 usage or I/O pr
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Sequence
 
@@ -24,6 +25,9 @@ def _add_frontend_options(p: argparse.ArgumentParser) -> None:
                    help="add DIR to the #include search path")
     p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]",
                    help="define a preprocessor macro")
+    p.add_argument("--allow-path", dest="allow_paths", action="append", default=[], metavar="DIR",
+                   help="let the effect open files under DIR (or the file DIR) too: #include and "
+                        "ResourceName reach only the effect's directory tree and the -I directories")
     p.add_argument("--diagnostics-format", choices=("text", "json"), default="text",
                    help="how to print diagnostics (default: text)")
 
@@ -33,7 +37,7 @@ def _options(args):
     from .preprocess import parse_define
 
     return Options(defines=dict(parse_define(d) for d in args.defines),
-                   include_dirs=list(args.include_dirs))
+                   include_dirs=list(args.include_dirs), allow_paths=list(args.allow_paths))
 
 
 def _emit(diags, fmt: str) -> None:
@@ -72,7 +76,6 @@ def cmd_check(args) -> int:
 
 def cmd_compile(args) -> int:
     import json
-    import os
 
     from .pipeline import compile_file
 
@@ -87,17 +90,20 @@ def cmd_compile(args) -> int:
     _emit(result.diags.items, args.diagnostics_format)
     if not result.ok:
         return EXIT_ERRORS
-    stem = os.path.splitext(os.path.basename(args.file))[0]
+    from .paths import safe_file_name  # every name one file name: output stays under -o
+
+    stem = safe_file_name(os.path.splitext(os.path.basename(args.file))[0])
     files, outputs = {}, []
     for cp in result.passes:
         names = {}
+        base = f"{stem}.{safe_file_name(cp.technique)}.{safe_file_name(cp.name)}"
         for stage in cp.sources:
             ext = {"vs": "vert", "ps": "frag"}[stage]
             if args.target == "spirv":
-                names[stage] = f"{stem}.{cp.technique}.{cp.name}.{ext}.spv"
+                names[stage] = f"{base}.{ext}.spv"
                 outputs.append((names[stage], cp.spirv[stage]))
             else:
-                names[stage] = f"{stem}.{cp.technique}.{cp.name}.{ext}"
+                names[stage] = f"{base}.{ext}"
                 outputs.append((names[stage], cp.sources[stage]))
         files[(cp.technique, cp.name)] = names
     reflection = json.dumps(result.reflection(files), indent=2)
@@ -123,7 +129,6 @@ def cmd_compile(args) -> int:
 
 def _compile_plain(args, options) -> int:
     """`fxc compile x.hlsl -E main -T ps_3_0`: one entry point, as HLSL users expect."""
-    import os
 
     if not (args.entry and args.profile):
         sys.stderr.write("fxc: error: plain-shader mode needs both -E ENTRY and -T PROFILE\n")
@@ -143,7 +148,8 @@ def _compile_plain(args, options) -> int:
     wrapper = f"\ntechnique fxc_plain {{ pass main {{ {state} = compile {args.profile} {args.entry}(); }} }}\n"
     from .pipeline import Options, compile_source
     inc = list(options.include_dirs) + [os.path.dirname(os.path.abspath(args.file))]
-    result = compile_source(text + wrapper, args.file, args.target, Options(options.defines, inc, single_stage=True))
+    result = compile_source(text + wrapper, args.file, args.target,
+                            Options(options.defines, inc, single_stage=True, allow_paths=options.allow_paths))
     _emit(result.diags.items, args.diagnostics_format)
     if result.diags.has_errors or not result.passes:
         return EXIT_ERRORS
@@ -153,7 +159,9 @@ def _compile_plain(args, options) -> int:
     if args.output == "-":
         sys.stdout.write(src)
     else:
-        stem = os.path.splitext(os.path.basename(args.file))[0]
+        from .paths import safe_file_name
+
+        stem = safe_file_name(os.path.splitext(os.path.basename(args.file))[0])
         os.makedirs(args.output, exist_ok=True)
         with open(os.path.join(args.output, f"{stem}.{'vert' if stage == 'vs' else 'frag'}"), "w") as fh:
             fh.write(src)
@@ -182,36 +190,26 @@ def cmd_conformance(args) -> int:
     return EXIT_OK if summary["total"]["failed"] == 0 else EXIT_ERRORS
 
 
-def _parse_set(items, effect):
-    """`--set name=value` (vectors as 1,0,0): values checked against the parameter and UIMin/UIMax."""
-    params, problems = {}, []
-    for item in items:
-        name, sep, text = item.partition("=")
-        param = effect.parameter(name.strip())
-        if not sep or param is None:
-            problems.append(f"--set {item}: " + ("expected NAME=VALUE" if not sep else f"no parameter '{name}'"))
-            continue
-        try:
-            values = [float(x) for x in text.split(",")]
-        except ValueError:
-            problems.append(f"--set {item}: '{text}' is not a number or a list of numbers")
-            continue
-        from .semantic import types as T
-        want = T.components(param.type)
-        if len(values) != want and len(values) != 1:
-            problems.append(f"--set {item}: '{name}' is a {param.type} and takes {want} value(s)")
-            continue
-        for bound, test in (("UIMin", lambda v, b: v < b), ("UIMax", lambda v, b: v > b)):
-            a = param.annotation(bound)
-            if a is not None and isinstance(a.value, (int, float)) and any(test(v, a.value) for v in values):
-                sys.stderr.write(f"fxc: warning: --set {item}: outside {bound} = {a.value}\n")
-        params[param.name] = values[0] if len(values) == 1 else tuple(values)
-    return params, problems
+def _open_runner(args, size):
+    """An EffectRunner for the render commands, or the exit status and a message on stderr."""
+    from .runtime.context import ContextError, create_context
+    from .runtime.runner import EffectRunner, RenderError
+
+    try:
+        ctx = create_context(args.backend)
+        return EffectRunner(args.file, size=size, mesh=args.mesh, ctx=ctx, options=_options(args)), None
+    except RenderError as e:
+        text = str(e)
+        sys.stderr.write(text if text.endswith("\n") else text + "\n")
+        return None, EXIT_ERRORS
+    except (ContextError, OSError, ValueError) as e:
+        sys.stderr.write(f"fxc: error: {e}\n")
+        return None, EXIT_USAGE
 
 
 def cmd_render(args) -> int:
-    from .runtime.context import ContextError
-    from .runtime.runner import EffectRunner, RenderError
+    from .runtime.params import ParameterError, parse_assignments
+    from .runtime.runner import RenderError
 
     try:
         w, h = (int(x) for x in args.size.lower().split("x"))
@@ -219,30 +217,182 @@ def cmd_render(args) -> int:
         sys.stderr.write(f"fxc: error: --size takes WxH, not '{args.size}'\n")
         return EXIT_USAGE
     try:
-        runner = EffectRunner(args.file, size=(w, h), mesh=args.mesh, options=_options(args))
-    except RenderError as e:
-        sys.stderr.write(str(e))
-        return EXIT_ERRORS
-    except (ContextError, OSError) as e:
+        params = parse_assignments(args.set)
+    except ParameterError as e:
         sys.stderr.write(f"fxc: error: {e}\n")
         return EXIT_USAGE
-    params, problems = _parse_set(args.set, runner.effect)
-    if problems:
-        sys.stderr.write("".join(f"fxc: error: {p}\n" for p in problems))
+    runner, status = _open_runner(args, (w, h))
+    if runner is None:
+        return status
+    from .runtime.params import check_params
+
+    try:
+        check_params(runner.effect, params, lambda m: None)
+    except ParameterError as e:
+        runner.release()
+        sys.stderr.write(f"fxc: error: --set: {e}\n")
         return EXIT_USAGE
     try:
         frame = None
         for k in range(max(1, args.frames)):
             frame = runner.render(args.technique, params, args.time + k / 60.0)
+        for warning in frame.warnings:
+            sys.stderr.write(f"{args.file}: warning: {warning}\n")
+        from PIL import Image
+
+        Image.fromarray(frame.image, "RGBA").save(args.output)
+        if args.dump_targets:
+            _dump_targets(runner, args.dump_targets)
     except RenderError as e:
         sys.stderr.write(f"fxc: error: {e}\n")
         return EXIT_ERRORS
-    for warning in frame.warnings:
-        sys.stderr.write(f"{args.file}: warning: {warning}\n")
-    from PIL import Image
-    Image.fromarray(frame.image, "RGBA").save(args.output)
-    runner.release()
+    except OSError as e:
+        sys.stderr.write(f"fxc: error: cannot write the output: {e.strerror or e}\n")
+        return EXIT_USAGE
+    finally:
+        runner.release()
     return EXIT_OK
+
+
+def _dump_targets(runner, directory: str) -> None:
+    """Every render target as a PNG: colour clamped to 0..1, depth as grey (white = far)."""
+
+    import numpy as np
+    from PIL import Image
+
+    from .paths import safe_file_name
+
+    os.makedirs(directory, exist_ok=True)
+    for name, pixels in runner.target_images().items():
+        if pixels.dtype != np.uint8:
+            pixels = (np.clip(np.nan_to_num(pixels.astype("f4")), 0.0, 1.0) * 255 + 0.5).astype("u1")
+        if pixels.ndim == 2:
+            pixels = pixels[..., None]
+        if pixels.shape[2] < 3:
+            pixels = np.concatenate([pixels] + [pixels[..., :1]] * (3 - pixels.shape[2]), axis=2)
+        Image.fromarray(np.ascontiguousarray(pixels[..., :4])).save(os.path.join(directory, f"{safe_file_name(name)}.png"))
+
+
+def cmd_info(args) -> int:
+    """Techniques, passes, parameters with their UI annotations, textures: what FX Composer's
+    property panel showed, from the compiled effect (no GL needed)."""
+    from .pipeline import compile_file
+
+    result = compile_file(args.file, "glsl330", _options(args))
+    _emit(result.diags.items, args.diagnostics_format)
+    if not result.ok:
+        return EXIT_ERRORS
+    doc = result.reflection()
+    if args.json:
+        sys.stdout.write(json.dumps(_info(doc), indent=2) + "\n")
+    else:
+        sys.stdout.write(_info_text(_info(doc)))
+    return EXIT_OK
+
+
+_UI = ("UIName", "UIWidget", "UIMin", "UIMax", "UIStep", "UIHelp")
+_TEXTURE = ("ResourceName", "ResourceType", "Format", "ViewportRatio", "Dimensions", "MipLevels", "function")
+
+
+def _info(doc: dict) -> dict:
+    def pick(annos, keys):
+        low = {k.lower(): v["value"] for k, v in annos.items()}
+        return {k: low[k.lower()] for k in keys if k.lower() in low}
+
+    params, textures = [], []
+    for p in doc["parameters"]:
+        entry = {"name": p["name"], "type": p["type"], "semantic": p["semantic"], "default": p["default"],
+                 "ui": pick(p["annotations"], _UI)}
+        if p["type"].startswith("texture") or p["type"].startswith("Texture"):
+            entry["texture"] = pick(p["annotations"], _TEXTURE)
+            textures.append(entry)
+        elif not p["type"].startswith(("sampler", "Sampler", "BlendState", "DepthStencilState", "RasterizerState")):
+            params.append(entry)
+    techniques = [{"name": t["name"], "script": t["annotations"].get("Script", {}).get("value"),
+                   "passes": [{"name": q["name"], "script": (q["annotations"].get("Script") or {}).get("value"),
+                               "vertex": q["stages"].get("vertex", {}).get("entry"),
+                               "pixel": q["stages"].get("pixel", {}).get("entry"),
+                               "states": {s["name"]: s["text"] for s in q["states"]}} for q in t["passes"]]}
+                  for t in doc["techniques"]]
+    return {"effect": doc["effect"], "techniques": techniques, "parameters": params, "textures": textures}
+
+
+def _short(v) -> str:
+    """Values as written in effects: floats at single precision, lists as {a, b}."""
+    if isinstance(v, float):
+        return f"{v:.7g}"
+    if isinstance(v, list):
+        return "{" + ", ".join(_short(x) for x in v) + "}"
+    return repr(v) if isinstance(v, str) else str(v)
+
+
+def _info_text(info: dict) -> str:
+    out = [f"{info['effect']}", "", "techniques:"]
+    for t in info["techniques"]:
+        out.append(f"  {t['name']}" + (f"    Script: {t['script']}" if t["script"] else ""))
+        for q in t["passes"]:
+            states = ", ".join(f"{k}={v}" for k, v in q["states"].items())
+            out.append(f"    pass {q['name']}: {q['vertex']} / {q['pixel']}" + (f"  [{states}]" if states else ""))
+            if q["script"]:
+                out.append(f"      Script: {q['script']}")
+    out += ["", "parameters:"]
+    for p in info["parameters"]:
+        sem = f" : {p['semantic']}" if p["semantic"] else ""
+        ui = "  " + ", ".join(f"{k}={_short(v)}" for k, v in p["ui"].items()) if p["ui"] else ""
+        value = f" = {_short(p['default'])}" if p["default"] is not None else ""
+        out.append(f"  {p['type']} {p['name']}{sem}{value}{ui}")
+    out += ["", "textures:"]
+    for p in info["textures"]:
+        sem = f" : {p['semantic']}" if p["semantic"] else ""
+        extra = ", ".join(f"{k}={_short(v)}" for k, v in p["texture"].items())
+        out.append(f"  {p['type']} {p['name']}{sem}  {extra}".rstrip())
+    return "\n".join(out) + "\n"
+
+
+def cmd_gallery(args) -> int:
+    import time
+
+    from . import gallery
+    from .runtime.context import ContextError
+
+    try:
+        w, h = (int(x) for x in args.size.lower().split("x"))
+    except ValueError:
+        sys.stderr.write(f"fxc: error: --size takes WxH, not '{args.size}'\n")
+        return EXIT_USAGE
+    missing = [i for i in args.inputs if not os.path.exists(i)]
+    if missing:
+        sys.stderr.write("".join(f"fxc: error: no such file or directory: '{m}'\n" for m in missing))
+        return EXIT_USAGE
+    tty = sys.stderr.isatty()
+
+    def progress(done: int, total: int, label: str) -> None:
+        if tty:
+            bar = "#" * (30 * done // max(total, 1))
+            sys.stderr.write(f"\r[{bar:<30}] {done}/{total} {label[:40]:<40}")
+            if done == total:
+                sys.stderr.write("\n")
+        elif done < total:
+            sys.stderr.write(f"[{done + 1}/{total}] {label}\n")
+
+    start = time.perf_counter()
+    try:
+        pages = gallery.render_all(args.inputs, args.output, (w, h), args.mesh, progress)
+    except ContextError as e:
+        sys.stderr.write(f"fxc: error: {e}\n")
+        return EXIT_USAGE
+    except OSError as e:
+        sys.stderr.write(f"fxc: error: cannot write the gallery: {e}\n")
+        return EXIT_USAGE
+    gallery.contact_sheet(pages, args.output)
+    index = gallery.write_index(pages, args.output, time.perf_counter() - start)
+    failures = [(p.path.name, p.error) for p in pages if p.error]
+    failures += [(f"{p.path.name}: {e.technique}", e.error) for p in pages for e in p.entries if e.error]
+    for what, why in failures:
+        sys.stderr.write(f"fxc: error: {what}: {why.strip()}\n")
+    n = sum(len(p.entries) for p in pages)
+    sys.stderr.write(f"{n - len(failures)} of {n} techniques rendered in {time.perf_counter() - start:.1f} s: {index}\n")
+    return EXIT_ERRORS if failures else EXIT_OK
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -284,8 +434,22 @@ def build_parser() -> argparse.ArgumentParser:
     rend.add_argument("--time", type=float, default=0.0, metavar="T", help="the Time semantic, in seconds")
     rend.add_argument("--frames", type=int, default=1, metavar="N", help="render N frames, keep the last")
     rend.add_argument("-o", "--output", default="out.png", metavar="out.png")
+    rend.add_argument("--dump-targets", metavar="DIR", help="also write every render target as DIR/<name>.png")
+    rend.add_argument("--backend", choices=("egl", "x11", "default"), default="egl",
+                      help="how to make the GL context (default: egl, headless)")
     _add_frontend_options(rend)
     rend.set_defaults(run=cmd_render)
+    gal = sub.add_parser("gallery", help="render every technique of every effect: PNGs, a contact sheet, index.html")
+    gal.add_argument("inputs", nargs="+", metavar="DIR|FILE")
+    gal.add_argument("-o", "--output", default="gallery", metavar="DIR")
+    gal.add_argument("--size", default="384x384", metavar="WxH")
+    gal.add_argument("--mesh", default="sphere", metavar="NAME|file.obj")
+    gal.set_defaults(run=cmd_gallery)
+    info = sub.add_parser("info", help="list an effect's techniques, passes, parameters and textures")
+    info.add_argument("file", metavar="FILE")
+    info.add_argument("--json", action="store_true", help="print it as JSON")
+    _add_frontend_options(info)
+    info.set_defaults(run=cmd_info)
     return p
 
 

@@ -7,7 +7,11 @@ and the tests call.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import functools
+import gc
+import sys
+import threading
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Mapping, Sequence
 
 from .diagnostics import Diagnostics, FatalError
@@ -24,6 +28,15 @@ class Options:
     defines: Mapping[str, str] = field(default_factory=dict)
     include_dirs: Sequence[str] = ()
     single_stage: bool = False  # plain-shader mode: a pass may have one shader only
+    # directories or files an effect may open besides its own directory tree and the include
+    # directories (fxc.paths: #include, and ResourceName in the runtime); ("/",) allows all
+    allow_paths: Sequence[str] = ()
+
+    def confinement(self, effect_path: str):
+        """The fxc.paths.Confinement of an effect compiled with these options."""
+        from .paths import Confinement
+
+        return Confinement.for_effect(effect_path, self.include_dirs, self.allow_paths)
 
 
 @dataclass
@@ -38,6 +51,57 @@ class FrontEndResult:
         return self.unit is not None and not self.diags.has_errors
 
 
+def _gc_paused(stage):
+    """Runs a stage with Python's cycle collector paused.  The stages make millions of small
+    objects and keep most of them (tokens, the AST, the IR: no cycles among them), so the
+    collector's full passes would walk an ever larger heap for nothing: 20-30% of the time of a
+    100,000-line effect.  What is garbage is collected once the collector runs again."""
+    @functools.wraps(stage)
+    def run(*args, **kwargs):
+        if not gc.isenabled():
+            return stage(*args, **kwargs)
+        gc.disable()
+        try:
+            return stage(*args, **kwargs)
+        finally:
+            gc.enable()
+    return run
+
+
+# The parser refuses trees deeper than fxc.syntax.parser.MAX_DEPTH (256 levels), so the later
+# stages' recursive walks are bounded; but a level costs them several Python frames (a block in a
+# block: stmt -> stmt_Block -> block -> stmt ...), more than Python's default limit of 1,000
+# frames leaves for 256 levels.  They run with room for this many frames above their caller's.
+_STAGE_FRAMES = 8 * 256 + 1000
+_deep_lock = threading.Lock()
+_deep_users = 0
+_deep_saved = 0
+
+
+def _room_to_recurse(stage):
+    """Runs a stage with the recursion limit raised to the caller's depth + _STAGE_FRAMES (and
+    restores it when the last stage running in the process ends)."""
+    @functools.wraps(stage)
+    def run(*args, **kwargs):
+        global _deep_users, _deep_saved
+        depth, f = 0, sys._getframe()
+        while f is not None:
+            depth, f = depth + 1, f.f_back
+        with _deep_lock:
+            if _deep_users == 0:
+                _deep_saved = sys.getrecursionlimit()
+            _deep_users += 1
+            sys.setrecursionlimit(max(sys.getrecursionlimit(), depth + _STAGE_FRAMES))
+        try:
+            return stage(*args, **kwargs)
+        finally:
+            with _deep_lock:
+                _deep_users -= 1
+                if _deep_users == 0:
+                    sys.setrecursionlimit(_deep_saved)
+    return run
+
+
 def _front_end(file: SourceFile, sources: SourceManager, diags: Diagnostics,
                options: Options) -> A.TranslationUnit | None:
     from .preprocess import preprocess
@@ -45,7 +109,8 @@ def _front_end(file: SourceFile, sources: SourceManager, diags: Diagnostics,
 
     try:
         toks = preprocess(file, sources, diags, defines=dict(options.defines),
-                          include_dirs=list(options.include_dirs))
+                          include_dirs=list(options.include_dirs),
+                          confinement=options.confinement(file.path))
         if diags.has_errors:
             return None
         unit = parse_tokens(toks, diags)
@@ -55,6 +120,7 @@ def _front_end(file: SourceFile, sources: SourceManager, diags: Diagnostics,
         return None
 
 
+@_gc_paused
 def parse_file(path: str, options: Options | None = None) -> FrontEndResult:
     """Preprocess and parse an effect file.  OSError propagates (the caller reports I/O)."""
     sources, diags = SourceManager(), Diagnostics()
@@ -63,6 +129,7 @@ def parse_file(path: str, options: Options | None = None) -> FrontEndResult:
     return FrontEndResult(unit, diags, sources, file)
 
 
+@_gc_paused
 def parse_source(text: str, name: str = "<input>", options: Options | None = None) -> FrontEndResult:
     """Preprocess and parse effect source held in memory; includes resolve from the cwd."""
     sources, diags = SourceManager(), Diagnostics()
@@ -81,6 +148,8 @@ class CheckResult(FrontEndResult):
         return self.effect is not None and not self.diags.has_errors
 
 
+@_gc_paused
+@_room_to_recurse
 def _check(front: FrontEndResult, options: Options | None = None) -> CheckResult:
     from .semantic.check import Checker
     from .semantic.techniques import EffectBuilder
@@ -100,11 +169,13 @@ def _check(front: FrontEndResult, options: Options | None = None) -> CheckResult
     return result
 
 
+@_gc_paused
 def check_file(path: str, options: Options | None = None) -> CheckResult:
     """Preprocess, parse and check an effect file: the typed IR and the effect model."""
     return _check(parse_file(path, options), options)
 
 
+@_gc_paused
 def check_source(text: str, name: str = "<input>", options: Options | None = None) -> CheckResult:
     return _check(parse_source(text, name, options), options)
 
@@ -141,6 +212,8 @@ class CompileResult(CheckResult):
         return effect_json(self.effect, self.target, passes)
 
 
+@_gc_paused
+@_room_to_recurse
 def _compile(checked: CheckResult, target: str, technique: str | None = None,
              pass_name: str | None = None) -> CompileResult:
     from .backend.dialects import DIALECTS
@@ -194,12 +267,68 @@ def _to_spirv(sources: dict[str, str], diags: Diagnostics, p) -> dict[str, bytes
     return out
 
 
+@_gc_paused
 def compile_file(path: str, target: str = "glsl330", options: Options | None = None,
                  technique: str | None = None, pass_name: str | None = None) -> CompileResult:
     """Check an effect and compile its passes (all, or the selected ones) for a target."""
     return _compile(check_file(path, options), target, technique, pass_name)
 
 
+@_gc_paused
 def compile_source(text: str, name: str = "<input>", target: str = "glsl330",
                    options: Options | None = None) -> CompileResult:
     return _compile(check_source(text, name, options), target)
+
+
+TEXTURE_FILL_TECHNIQUE = "fxc_tx_fill"
+# A texture fill function (DXSAS `function` annotation) run as a full-screen pass: the pixel
+# shader evaluates it at each texel centre, POSITION = origin + u * texcoord.x + v * texcoord.y
+# (a point in 0..1 for 2D and volume textures, a direction in -1..1 for cube faces), PSIZE = the
+# texel size of the level being filled.
+_TEXTURE_FILL = """
+float3 fxc_tx_origin;
+float3 fxc_tx_u;
+float3 fxc_tx_v;
+float4 fxc_tx_psize;
+struct fxc_tx_V { float4 pos : POSITION; float2 uv : TEXCOORD0; };
+fxc_tx_V fxc_tx_vs(float4 pos : POSITION, float2 uv : TEXCOORD0) { fxc_tx_V o; o.pos = pos; o.uv = uv; return o; }
+float4 fxc_tx_ps(float2 uv : TEXCOORD0) : COLOR0
+{
+    float3 fxc_tx_P = fxc_tx_origin + uv.x * fxc_tx_u + uv.y * fxc_tx_v;
+    return FUNCTION(ARGS);
+}
+technique fxc_tx_fill
+{ pass p { VertexShader = compile vs_3_0 fxc_tx_vs(); PixelShader = compile tx_1_0 fxc_tx_ps(); } }
+"""
+
+
+def compile_texture_shader(path: str, function: str, options: Options | None = None) -> CompileResult:
+    """A texture fill function of an effect (D3DXFillTextureTX's texture shader) as a glsl330
+    program: technique `fxc_tx_fill`, whose pixel shader computes `function` with its POSITION
+    and PSIZE inputs from the uniforms fxc_tx_origin / fxc_tx_u / fxc_tx_v / fxc_tx_psize."""
+    import os
+
+    from .source import decode
+
+    options = options or Options()
+    checked = check_file(path, options)
+    if not checked.ok:
+        return _compile(checked, "glsl330")
+    decl = next((f.decl for f in checked.module.functions if f.decl.name == function), None)
+    if decl is None:
+        checked.diags.error("undeclared", f"texture fill function '{function}' is not defined in the effect", None)
+        return _compile(checked, "glsl330")
+    args = []
+    for p in decl.params:
+        semantic = (p.semantic or "").upper().rstrip("0123456789")
+        if semantic not in ("POSITION", "PSIZE") or p.direction != "in":
+            checked.diags.error("fill-signature", f"parameter '{p.name}' of texture fill function '{function}' "
+                                "must be an input with the POSITION or PSIZE semantic", p.span)
+            return _compile(checked, "glsl330")
+        args.append(f"({p.type})fxc_tx_{'P' if semantic == 'POSITION' else 'psize'}")
+    with open(path, "rb") as fh:
+        text = decode(fh.read())
+    wrapper = _TEXTURE_FILL.replace("FUNCTION", function).replace("ARGS", ", ".join(args))
+    inc = [*options.include_dirs, os.path.dirname(os.path.abspath(path))]
+    return _compile(check_source(text + wrapper, path, replace(options, include_dirs=inc)), "glsl330",
+                    TEXTURE_FILL_TECHNIQUE)

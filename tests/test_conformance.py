@@ -1,9 +1,11 @@
 """The conformance suite (tests/conformance/, fxc/conformance/) on this machine's GL driver —
 Mesa's llvmpipe in CI: one test per case and target, named after the case; cases marked as
 expected to fail are strict xfails with their reason.  glsl330 and es300 run every case; glsl450
-and spirv (slower: every stage goes through glslang) run a sample of files.  Also: the suite covers
-every intrinsic of the table, the harness notices wrong values, glslang's second opinion runs, and
-`fxc conformance` writes its JSON and Markdown reports."""
+and spirv (slower: every stage goes through glslang) run a sample of files.  The states area
+(effect states and scripts, drawn by fxc's runtime) runs for glsl330 only.  Also: the suite covers
+every intrinsic of the table, the harness notices wrong values (on the quad and through the
+runtime), glslang's second opinion runs, and `fxc conformance` writes its JSON and Markdown
+reports."""
 
 from __future__ import annotations
 
@@ -13,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from fxc.conformance import AREAS
+from fxc.conformance import AREAS, RUNTIME_AREAS
 from fxc.conformance import cases as C
 from fxc.conformance.gl import desktop_context, has_gl_spirv
 
@@ -31,6 +33,8 @@ def _params():
             rel = f"{cf.area}/{cf.path.name}"
             if only is not None and rel not in only:
                 continue
+            if cf.area in RUNTIME_AREAS and target != "glsl330":
+                continue  # fxc's runtime draws glsl330 only
             for case in cf.cases:
                 marks = []
                 if target in ("glsl450", "spirv") and not SPIRV:
@@ -74,8 +78,10 @@ def test_at_least_400_cases_in_every_area():
     counts = {a: sum(len(cf.cases) for cf in FILES if cf.area == a) for a in AREAS}
     assert sum(counts.values()) >= 400, counts
     assert all(n > 0 for n in counts.values()), counts
-    assert all(cf.error is None for cf in FILES), [cf.error for cf in FILES if cf.error]
-    assert not [c.id for cf in FILES for c in cf.cases if c.problem]
+    # a file that does not check is allowed only when each of its cases expects fxc to reject it
+    broken = [cf for cf in FILES if cf.error and not all(c.xfail for c in cf.cases)]
+    assert not broken, [cf.error for cf in broken]
+    assert not [c.id for cf in FILES if not cf.error for c in cf.cases if c.problem]
 
 
 def test_every_intrinsic_usable_in_a_pixel_shader_has_a_case():
@@ -117,6 +123,82 @@ def test_a_wrong_value_fails_and_a_fixed_xfail_is_reported(tmp_path):
     assert got["Wrong"].status == "fail" and "expected (1, 2, 3, 5)" in got["Wrong"].detail
     assert got["Right"].status == "xpass"
     assert got["Cleared"].status == "fail"
+
+
+STATES_CASES = """
+#include "states.fxh"
+float4 Dest = {0.25, 0.5, 0.125, 0.25};
+texture T : RENDERCOLORTARGET < int2 Dimensions = {2, 1}; string Format = "A32B32G32R32F"; >;
+technique Wrong < float4 Expected = {0.5, 0.5, 0.5, 0.5}; string Script = CLEAR(Dest) "Pass=P;"; >
+{ pass P { DRAW(0.5, float4(0.5, 0.5, 0.5, 0.5)); ZEnable = false; AlphaBlendEnable = true; SrcBlend = One; DestBlend = One; } }
+technique Right < float4 Expected = {0.75, 1, 0.625, 0.75}; string XFail = "stale"; string Script = CLEAR(Dest) "Pass=P;"; >
+{ pass P { DRAW(0.5, float4(0.5, 0.5, 0.5, 0.5)); ZEnable = false; AlphaBlendEnable = true; SrcBlend = One; DestBlend = One; } }
+technique Target < float4 Expected_t = {0, 1, 0, 1}; string Script = "RenderColorTarget0=T; ClearSetColor=Black; Clear=Color; Pass=P;"; >
+{ pass P { DRAW(0.5, float4(0, 1, 0, 1)); ZEnable = false; } }
+technique NoSuchTarget < float4 Expected_U = {0, 1, 0, 1}; string Script = "Pass=P;"; > { pass P { DRAW(0.5, float4(0, 1, 0, 1)); } }
+technique BadScript < float4 Expected = {0, 1, 0, 1}; string Script = "RenderColorTarget1=T; Pass=P;"; > { pass P { DRAW(0.5, float4(0, 1, 0, 1)); } }
+"""
+
+
+def _states_root(tmp_path) -> Path:
+    area = tmp_path / "states"
+    area.mkdir()
+    (area / "states.fxh").write_text((ROOT / "states" / "states.fxh").read_text())
+    (area / "made_up.fx").write_text(STATES_CASES)
+    return tmp_path
+
+
+def test_the_states_harness_draws_through_the_runtime_and_notices_wrong_values(tmp_path):
+    from fxc.conformance.runner import Runner
+
+    root = _states_root(tmp_path)
+    runner = Runner("glsl330", glslang=True)
+    try:
+        got = {r.case.technique: r for r in runner.run_file(C.load_file(root / "states" / "made_up.fx", "states"))}
+    finally:
+        runner.close()
+    assert got["Wrong"].status == "fail"
+    assert "the back buffer: got (0.75, 1, 0.625, 0.75), expected (0.5, 0.5, 0.5, 0.5)" in got["Wrong"].detail
+    assert got["Right"].status == "xpass"
+    assert got["Target"].status == "pass"  # Expected_t names target T: matched case-insensitively
+    assert got["NoSuchTarget"].status == "fail" and "the effect's render targets: T" in got["NoSuchTarget"].detail
+    assert got["BadScript"].status == "fail" and "RenderColorTarget1=T while slot 0 is the back buffer" in got["BadScript"].detail
+    assert all(r.glslang is None and "fxc's runtime" in r.glslang_detail for r in got.values())
+
+
+def test_quad_cases_after_states_cases_see_no_leftover_state(tmp_path):
+    """The runtime leaves masks, stencil, depth bias and blending set on the worker's context;
+    quad cases drawn next by the same worker must not see them."""
+    from fxc.conformance.runner import Runner
+
+    root = _states_root(tmp_path)
+    (root / "states" / "made_up.fx").write_text('''#include "states.fxh"
+technique Messy < float4 Expected = {0, 0, 0, 0}; string Script = CLEAR(Black) "Pass=P;"; >
+{ pass P { DRAW(0.5, float4(1, 1, 1, 1)); ColorWriteEnable = 0; ZWriteEnable = false; DepthBias = 0.25;
+           StencilEnable = true; StencilFunc = Never; AlphaBlendEnable = true; SrcBlend = Zero; DestBlend = One; } }
+''')
+    quad = next(cf for cf in FILES if cf.path.name == "position.fx")
+    runner = Runner("glsl330", glslang=False)
+    try:
+        assert runner.run_file(C.load_file(root / "states" / "made_up.fx", "states"))[0].status == "pass"
+        got = runner.run_file(quad)
+    finally:
+        runner.close()
+    assert all(r.ok for r in got), [(r.case.id, r.detail) for r in got if not r.ok]
+
+
+def test_the_states_area_runs_for_glsl330_only(tmp_path, monkeypatch, capsys):
+    from fxc.cli import main
+
+    monkeypatch.setenv("FXC_CONFORMANCE_CASES", str(_states_root(tmp_path)))
+    js = tmp_path / "r.json"
+    assert main(["conformance", "--area", "states", "--report", str(js)]) == 1  # Wrong and Right fail
+    data = json.loads(js.read_text())
+    assert data["areas"]["states"] == {"cases": 5, "passed": 1, "failed": 4, "xfail": 0, "glslang": 0,
+                                       "disagreements": 0}
+    capsys.readouterr()
+    assert main(["conformance", "--area", "states", "--target", "es300"]) == 2
+    assert "runs through fxc's runtime, which draws glsl330 only" in capsys.readouterr().err
 
 
 def test_glslang_second_opinion_agrees_and_disagrees():

@@ -87,13 +87,6 @@ def test_missing_texture_renders_a_stand_in_with_a_warning(tmp_path):
     assert len(frame.warnings) == 1 and frame.warnings[0].startswith("texture 'Tex': cannot load 'nowhere.png'")
 
 
-def test_scripts_the_runtime_cannot_run_are_errors_not_wrong_pictures():
-    runner = EffectRunner(str(ROOT / "effects" / "bloom.fx"), size=(16, 16))
-    with pytest.raises(RenderError, match="the Script command 'RenderColorTarget' is not run by this runtime yet"):
-        runner.render("Bloom")
-    runner.release()
-
-
 def test_render_cli_writes_a_png_and_checks_set(tmp_path, capsys):
     out = tmp_path / "marble.png"
     effect = str(ROOT / "effects" / "procedural_marble.fx")
@@ -102,3 +95,22 @@ def test_render_cli_writes_a_png_and_checks_set(tmp_path, capsys):
     assert main(["render", effect, "--set", "Nope=1", "-o", str(out)]) == 2
     assert "no parameter 'Nope'" in capsys.readouterr().err
     assert main(["render", effect, "--size", "big", "-o", str(out)]) == 2
+
+
+def test_resource_names_leading_out_of_the_effect_tree_are_refused(tmp_path):
+    outside = tmp_path / "secret.png"
+    Image.fromarray(np.full((2, 2, 4), 255, "u1"), "RGBA").save(outside)
+    inner = tmp_path / "fx"
+    inner.mkdir()
+    (inner / "q.fx").write_text(QUAD_TEXTURE.replace("NAME", "../secret.png"))
+    runner = EffectRunner(str(inner / "q.fx"), size=(8, 8))
+    frame = runner.render()
+    runner.release()
+    assert set(map(tuple, frame.image.reshape(-1, 4))) <= {(255, 0, 255, 255), (0, 0, 0, 255)}
+    assert "refused: '..' leads to" in frame.warnings[0] and "--allow-path" in frame.warnings[0]
+    from fxc.pipeline import Options
+
+    runner = EffectRunner(str(inner / "q.fx"), size=(8, 8), options=Options(allow_paths=[str(tmp_path)]))
+    frame = runner.render()
+    runner.release()
+    assert tuple(frame.image[4, 4]) == (255, 255, 255, 255) and not frame.warnings

@@ -4,7 +4,8 @@ Cases are small effect files (``tests/conformance/<area>/*.fx`` in a checkout, s
 as ``fxc/conformance/data``); each technique is one case whose annotations hold the values
 Microsoft's documentation says the shader computes.  ``runner`` compiles the cases with fxc for a
 target, renders them on the current GL driver (``gl``), compares, and asks glslang's HLSL front end
-for a second opinion (``glslang``); ``report`` prints and writes the table.  ``fxc conformance``
+for a second opinion (``glslang``); ``report`` prints and writes the table.  The ``states`` area
+(effect states and DXSAS scripts) runs its cases through fxc's runtime instead (``effects``).  ``fxc conformance``
 is the command; ``docs/conformance.md`` the manual.
 
 numpy, moderngl and PyOpenGL are imported only inside this package, never by ``fxc compile`` or
@@ -12,4 +13,9 @@ numpy, moderngl and PyOpenGL are imported only inside this package, never by ``f
 """
 
 AREAS = ("literals", "operators", "intrinsics", "swizzles", "matrices", "functions", "control",
-         "textures", "semantics")
+         "textures", "semantics", "states")
+
+RUNTIME_AREAS = ("states",)
+"""Areas whose cases are whole techniques drawn by fxc's runtime (fxc.runtime.runner.EffectRunner:
+pass states, Script annotations, render targets), not one pass on the suite's quad.  The runtime
+renders fxc's glsl330 on the desktop GL context, so these areas run for the glsl330 target only."""

@@ -24,6 +24,14 @@ Annotations (names are case-insensitive; pass annotations override the technique
     in the suite and must keep failing (strict).
 ``Doc``, ``Note``
     for readers: where the expectation comes from, what the case is about (not interpreted).
+
+The ``states`` area (effect states and DXSAS scripts, drawn by fxc's runtime: ``effects``) reads
+the same annotations, with these differences: ``Expected`` is the back buffer (A32B32G32R32F)
+after one frame of the technique; ``Expected_<T>`` is the render target ``T`` the effect declares
+(RENDERCOLORTARGET, colour normalised to 0..1 for UNORM formats; RENDERDEPTHSTENCILTARGET, its
+depth); ``Size`` is the viewport; ``Mesh`` (``"quad"``) the mesh ``Draw=Geometry`` draws;
+``Expected1`` .. ``Expected7``, ``ExpectedDepth``, ``Winding`` and ``Clear`` do not apply there
+(the technique binds, clears and draws what it reads).
 """
 
 from __future__ import annotations
@@ -33,7 +41,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import AREAS
+from . import AREAS, RUNTIME_AREAS
 
 DEFAULT_TOLERANCE = 1e-6
 DEFAULT_REL_TOLERANCE = 1e-6
@@ -57,13 +65,14 @@ class Case:
     area: str
     path: Path
     technique: str
-    expected: dict[str, tuple[float, ...]] = field(default_factory=dict)   # COLOR0.., DEPTH
+    expected: dict[str, tuple[float, ...]] = field(default_factory=dict)   # COLOR0.., DEPTH, Target:<T>
     tolerance: float = DEFAULT_TOLERANCE
     rel_tolerance: float = DEFAULT_REL_TOLERANCE
     size: tuple[int, int] = (1, 1)
     pixel: tuple[int, int] | None = None
     winding: str = "cw"
     clear: tuple[float, float, float, float] | None = None
+    mesh: str = "quad"            # the states area: what Draw=Geometry draws
     xfail: dict[str, str] = field(default_factory=dict)   # "*" or a target -> reason
     doc: str = ""
     problem: str | None = None    # a malformed case (reported as a failure)
@@ -113,11 +122,14 @@ def case_from_annotations(case: Case, annotations: dict) -> Case:
     """Reads a case's annotations (name -> value, technique's then pass's)."""
     a = {k.lower(): v for k, v in annotations.items()}
     try:
-        for k, v in a.items():
+        for name, v in annotations.items():
+            k = name.lower()
             if k == "expected" or (k.startswith("expected") and k[8:].isdigit()):
                 case.expected[f"COLOR{int(k[8:] or 0)}"] = values(v)
             elif k == "expecteddepth":
                 case.expected["DEPTH"] = values(v)
+            elif k.startswith("expected_") and len(k) > 9:
+                case.expected[TARGET_PREFIX + name[9:]] = values(v)
             elif k.startswith("xfail"):
                 target = k[6:] if k.startswith("xfail_") else "*"
                 case.xfail[target] = str(v)
@@ -134,12 +146,31 @@ def case_from_annotations(case: Case, annotations: dict) -> Case:
         if "clear" in a:
             c = values(a["clear"])
             case.clear = tuple((list(c) * 4)[:4])
+        if "mesh" in a:
+            case.mesh = str(a["mesh"])
         case.doc = str(a.get("doc", ""))
         if not case.expected:
             raise ValueError("no Expected annotation")
+        _check_area(case)
     except (ValueError, TypeError, KeyError) as e:
         case.problem = f"malformed case annotations: {e}"
     return case
+
+
+TARGET_PREFIX = "Target:"   # case.expected key of `Expected_<T>`: render target T (the states area)
+
+
+def _check_area(case: Case) -> None:
+    """What a case of its area may expect (the states area reads the back buffer and the
+    effect's render targets; the other areas the quad's targets and depth)."""
+    targets = [k[len(TARGET_PREFIX):] for k in case.expected if k.startswith(TARGET_PREFIX)]
+    if case.area in RUNTIME_AREAS:
+        other = [k for k in case.expected if not k.startswith(TARGET_PREFIX) and k != "COLOR0"]
+        if other:
+            raise ValueError(f"{', '.join(other)}: in the {case.area} area `Expected` is the back buffer; read "
+                             "other targets and depth with Expected_<target> of a target the effect declares")
+    elif targets:
+        raise ValueError(f"Expected_{targets[0]}: render targets are read in the states area only")
 
 
 def render_errors(diags) -> str:
@@ -149,21 +180,33 @@ def render_errors(diags) -> str:
     return render_all([d for d in diags.items if d.severity is Severity.ERROR])
 
 
+def compile_options(path: Path):
+    """The options a case file compiles with.  Every case includes "../conformance.fxh", the
+    suite's header next to the area directories: outside the case's own directory, so it is
+    allowed explicitly (fxc.paths refuses such includes otherwise)."""
+    from ..pipeline import Options
+
+    return Options(allow_paths=[str(Path(path).parent.parent / "conformance.fxh")])
+
+
 def load_file(path: Path, area: str) -> CaseFile:
     """The cases of one effect file, from the effect model (annotations folded by the checker)."""
     from ..pipeline import check_file, parse_file
     from ..syntax import ast as A
 
     stem = path.stem
-    checked = check_file(str(path))
+    checked = check_file(str(path), compile_options(path))
     if not checked.ok:
         text = render_errors(checked.diags)
         # the techniques still name the cases, each failing with the file's diagnostics
-        names = []
-        front = parse_file(str(path))
+        cases = []
+        front = parse_file(str(path), compile_options(path))
         if front.unit is not None:
-            names = [d.name or f"technique{i}" for i, d in enumerate(front.unit.decls) if isinstance(d, A.Technique)]
-        cases = [Case(f"{area}/{stem}/{n}", area, path, n, problem="the case file does not compile") for n in names]
+            techniques = [(i, d) for i, d in enumerate(front.unit.decls) if isinstance(d, A.Technique)]
+            for i, d in techniques:
+                name = d.name or f"technique{i}"
+                cases.append(Case(f"{area}/{stem}/{name}", area, path, name, xfail=_literal_xfails(d),
+                                  problem="the case file does not compile"))
         return CaseFile(path, area, cases, error=text or "the case file does not compile")
     cases = []
     for t in checked.effect.techniques:
@@ -172,6 +215,22 @@ def load_file(path: Path, area: str) -> CaseFile:
             annos.update({a.name: a.value for a in t.passes[0].annotations})
         cases.append(case_from_annotations(Case(f"{area}/{stem}/{t.name}", area, path, t.name), annos))
     return CaseFile(path, area, cases)
+
+
+def _literal_xfails(technique) -> dict[str, str]:
+    """The XFail marks of a technique (and its first pass) of a file that does not check, read
+    from string literals: a case may document that fxc rejects what it is written in."""
+    from ..syntax import ast as A
+
+    out = {}
+    annotations = list(technique.annotations or ())
+    if technique.passes:
+        annotations += list(technique.passes[0].annotations or ())
+    for a in annotations:
+        k = a.name.lower()
+        if k.startswith("xfail") and isinstance(a.value, A.StringLit):
+            out[k[6:] if k.startswith("xfail_") else "*"] = a.value.value
+    return out
 
 
 def case_files(root: Path | None = None, areas: list[str] | None = None) -> list[tuple[Path, str]]:

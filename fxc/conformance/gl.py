@@ -32,6 +32,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..runtime.context import gl
+from ..runtime import samplers as SP
 from . import textures as TX
 
 # the strip's corners: TL TR BL BR in Direct3D clip space; clockwise on screen = Direct3D's front
@@ -187,18 +189,6 @@ def _current(ctx):
         yield
 
 
-def gl():
-    """PyOpenGL's GL module, for what moderngl does not cover (sampler parameters, mip levels,
-    SPIR-V programs); it acts on the current context."""
-    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
-    import OpenGL
-
-    OpenGL.ERROR_CHECKING = False  # moderngl owns the contexts; statuses are checked explicitly
-    from OpenGL import GL
-
-    return GL
-
-
 def has_gl_spirv(ctx=None) -> bool:
     return "GL_ARB_gl_spirv" in (ctx or desktop_context()).extensions
 
@@ -333,18 +323,12 @@ class Renderer:
             GL.glActiveTexture(GL.GL_TEXTURE0 + b.unit)
             GL.glBindTexture(target, name)
             s = int(GL.glGenSamplers(1))
-            for pname, value in TX.gl_sampler_parameters(b.states, b.dx10, shadow=kind == "depth"):
-                if self.api == "es" and pname == TX.GL_TEXTURE_LOD_BIAS:
-                    continue  # OpenGL ES has no sampler LOD bias
-                if isinstance(value, tuple):
-                    GL.glSamplerParameterfv(s, pname, np.array(value, "f4"))
-                elif isinstance(value, float):
-                    GL.glSamplerParameterf(s, pname, value)
-                else:
-                    GL.glSamplerParameteri(s, pname, value)
+            params = SP.gl_sampler_parameters(b.states, b.dx10, shadow=kind == "depth")
+            # OpenGL ES has no sampler LOD bias
+            SP.set_parameters(GL, s, [(p, v) for p, v in params if not (self.api == "es" and p == SP.GL_TEXTURE_LOD_BIAS)])
             if elem != "f":  # integer textures are not filterable
-                GL.glSamplerParameteri(s, TX.GL_TEXTURE_MIN_FILTER, TX.GL_NEAREST_MIPMAP_NEAREST)
-                GL.glSamplerParameteri(s, TX.GL_TEXTURE_MAG_FILTER, TX.GL_NEAREST)
+                GL.glSamplerParameteri(s, SP.GL_TEXTURE_MIN_FILTER, SP.GL_NEAREST_MIPMAP_NEAREST)
+                GL.glSamplerParameteri(s, SP.GL_TEXTURE_MAG_FILTER, SP.GL_NEAREST)
             GL.glBindSampler(b.unit, s)
             samplers.append((b.unit, s))
         GL.glActiveTexture(GL.GL_TEXTURE0)

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .cases import Case, CaseFile, load, render_errors
+from . import AREAS, RUNTIME_AREAS
+from .cases import Case, CaseFile, compile_options, load, render_errors
 from .gl import CLEAR, Draw, GlslProgram, RenderError, SpirvProgram, TextureBinding
 
 TARGETS = ("glsl330", "es300", "glsl450", "spirv")
@@ -195,6 +196,11 @@ class Runner:
     @property
     def mode(self) -> str:
         """How the target is run here, for the table."""
+        if self.target != "glsl330":
+            return self._mode() + f" (the {', '.join(RUNTIME_AREAS)} area runs on fxc's glsl330 runtime only)"
+        return self._mode()
+
+    def _mode(self) -> str:
         if self.target == "es300":
             if self.es_fallback:
                 return (f"es300: EGL offers no OpenGL ES 3 context; the es300 GLSL is validated with "
@@ -213,15 +219,19 @@ class Runner:
         is glslangValidator processes) while the cases draw one after another."""
         from ..pipeline import compile_file
 
+        if cf.area in RUNTIME_AREAS:
+            from . import effects
+
+            return effects.run_file(self, cf, only)
         cases = [c for c in cf.cases if only is None or c.id in only]
         if not cases:
             return []
         if cf.error:
             return [self._finish(c, cf.error, {}) for c in cases]
-        compiled = compile_file(str(cf.path), self.target)
+        compiled = compile_file(str(cf.path), self.target, compile_options(cf.path))
         render_compiled = None
         if self.target == "es300" and self.es_fallback:
-            render_compiled = compile_file(str(cf.path), "glsl330")
+            render_compiled = compile_file(str(cf.path), "glsl330", compile_options(cf.path))
         reflection = compiled.reflection() if compiled.ok else None
         opinions, modules = {}, {}
         if compiled.ok:
@@ -269,7 +279,7 @@ class Runner:
 
         if compiled.ok:
             return compiled, None
-        alone = compile_file(str(cf.path), target, technique=case.technique)
+        alone = compile_file(str(cf.path), target, compile_options(cf.path), technique=case.technique)
         if alone.ok:
             return alone, None
         return None, render_errors(alone.diags) or "fxc rejects the case"
@@ -414,7 +424,15 @@ def _differ(case: Case, ours: dict, theirs: dict) -> str | None:
 
 def run(target: str = "glsl330", areas: list[str] | None = None, root: Path | None = None,
         glslang: bool = True, progress=None) -> tuple[Runner, list[Result]]:
-    """Runs the suite (or some areas of it) for a target."""
+    """Runs the suite (or some areas of it) for a target.  The areas drawn by fxc's runtime
+    (RUNTIME_AREAS) belong to glsl330: other targets leave them out, and refuse them by name."""
+    if target != "glsl330":
+        asked = [a for a in areas or () if a in RUNTIME_AREAS]
+        if asked:
+            raise RenderError(f"the {', '.join(asked)} area runs through fxc's runtime, which draws glsl330 only "
+                              f"(the state and script results do not depend on the shader target): run it with "
+                              f"--target glsl330")
+        areas = [a for a in (areas or AREAS) if a not in RUNTIME_AREAS]
     runner = Runner(target, glslang)
     results = []
     try:

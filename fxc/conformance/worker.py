@@ -40,6 +40,10 @@ def _serve(conn) -> None:
                 result = renderer(api).render_glsl(*payload)
             elif op == "spirv":
                 result = renderer(api).render_spirv(*payload)
+            elif op == "effect":  # the states area: a technique through fxc's runtime
+                from . import effects
+
+                result = effects.render_cases(*payload)
             else:
                 raise RenderError(f"unknown request {op!r}")
             conn.send(("ok", result))

@@ -29,3 +29,17 @@ def create_context(backend: str = "egl", require: int = 330):
                 "default": "install an OpenGL driver"}[backend]
         raise ContextError(f"cannot create an OpenGL {require // 100}.{require % 100 // 10} context "
                            f"with the '{backend}' backend: {text}; {hint}") from None
+
+
+def gl():
+    """PyOpenGL's GL module, for what moderngl does not cover (sampler parameters, mip levels,
+    SPIR-V programs); it acts on the current context."""
+    import os
+
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    import OpenGL
+
+    OpenGL.ERROR_CHECKING = False  # moderngl owns the contexts; statuses are checked explicitly
+    from OpenGL import GL
+
+    return GL

@@ -53,7 +53,9 @@ def sphere(radius: float = 1.0, slices: int = 48, stacks: int = 24) -> Mesh:
     u = np.linspace(0, 1, slices + 1)
     v = np.linspace(0, 1, stacks + 1)
     vv, uu = np.meshgrid(v, u, indexing="ij")
-    theta, phi = uu * 2 * np.pi, (vv - 0.5) * np.pi  # longitude, latitude (v = 0 at the south pole)
+    # longitude from the back (the seam, -Z) round to the front (+Z, facing the default camera at
+    # u = 0.5), latitude with v = 0 at the south pole
+    theta, phi = (uu - 0.5) * 2 * np.pi, (vv - 0.5) * np.pi
     nrm = np.stack([np.cos(phi) * np.sin(theta), np.sin(phi), np.cos(phi) * np.cos(theta)], -1).reshape(-1, 3)
     return _finish("sphere", nrm * radius, nrm, np.stack([uu, vv], -1).reshape(-1, 2), _grid_indices(stacks, slices))
 
@@ -62,7 +64,7 @@ def torus(major: float = 0.7, minor: float = 0.3, slices: int = 64, rings: int =
     u = np.linspace(0, 1, slices + 1)
     v = np.linspace(0, 1, rings + 1)
     vv, uu = np.meshgrid(v, u, indexing="ij")
-    a, b = uu * 2 * np.pi, vv * 2 * np.pi
+    a, b = (uu - 0.5) * 2 * np.pi, vv * 2 * np.pi  # the u seam at the back, as on the sphere
     centre = np.stack([np.sin(a), np.zeros_like(a), np.cos(a)], -1) * major
     nrm = np.stack([np.sin(a) * np.cos(b), np.sin(b), np.cos(a) * np.cos(b)], -1)
     pos = centre + nrm * minor
@@ -74,7 +76,7 @@ def cylinder(radius: float = 0.5, height: float = 1.5, slices: int = 48) -> Mesh
     u = np.linspace(0, 1, slices + 1)
     v = np.array([0.0, 1.0])
     vv, uu = np.meshgrid(v, u, indexing="ij")
-    a = uu * 2 * np.pi
+    a = (uu - 0.5) * 2 * np.pi  # the u seam at the back, as on the sphere
     nrm = np.stack([np.sin(a), np.zeros_like(a), np.cos(a)], -1)
     pos = nrm * radius + np.stack([np.zeros_like(a), (vv - 0.5) * height, np.zeros_like(a)], -1)
     return _finish("cylinder", pos.reshape(-1, 3), nrm.reshape(-1, 3), np.stack([uu, vv], -1).reshape(-1, 2),

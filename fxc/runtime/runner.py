@@ -1,83 +1,288 @@
-"""Runs an effect's technique with moderngl: parameters by SAS semantic, textures by
-ResourceName, pass states, the mesh drawn once per pass.
+"""Runs an effect's techniques with moderngl, as FX Composer's viewport ran them.
 
-Scope of this first version: techniques whose passes draw geometry or a full-screen quad
-(`Draw=Buffer`), in order; render targets and the rest of the DXSAS Script language are not run
-yet, and saying so is an error, not a silent wrong picture.  States the runtime cannot honour
-are warnings naming them.
+The runner reads only what the compiler produced: the GLSL of every pass, the reflection
+document and the effect model.  Per effect it compiles once, links every pass once, allocates the
+effect's render targets once per viewport size; per frame it binds host parameters (SAS
+semantics), runs the technique's Script (fxc/runtime/script.py) and reads the back buffer.
+
+Host rules (reference/DXSAS.md §4.3):
+- The back buffer and its depth-stencil surface are the runtime's own, from the context's pool.
+  Object effects get a cleared back buffer every frame (the viewport draws the scene afresh);
+  scene effects keep what they drew, as paint and feedback effects need.
+- Clear values start at (0,0,0,0), 1.0 and 0 each frame until ClearSet* changes them.
+- `ScriptExternal` draws the runtime's default scene (fxc/runtime/data/scene.fx) into the bound
+  targets.  `Draw=Buffer` draws the full-screen quad of fxc/runtime/meshes.py.
+- GL samples at pixel centres, so the Direct3D 9 half-texel offset that FX Composer's Quad.fxh
+  adds through `QuadTexOffset` is set to 0 unless the caller sets it (DXSAS.md §4.4, option a).
+- A vertex input the mesh has no stream for reads GL's default (0, 0, 0, 1), with a warning.
 """
 
 from __future__ import annotations
 
-import math
+import time as _time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..diagnostics import render_all
-from ..effect import Ref
+from ..effect import Pass, Technique
 from ..pipeline import Options, compile_file
-from ..semantic import types as T
-from . import meshes
+from . import glraw, meshes
 from .context import create_context
+from .formats import DEFAULT_COLOR, DEFAULT_DEPTH, FORMATS
+from .params import ParameterError, check_params
 from .scene import Scene
+from .script import Interpreter, ScriptError
 from .semantics import light_value, matrix_for, scalar_for
+from . import states as S
+from .targets import COLOR_SEMANTIC, DEPTH_SEMANTIC, EffectTargets, SurfacePool, TargetError, target_specs
+from .dds import TextureError
+from .images import resolve_path
+from .textures import TextureStore
+
+SCENE_EFFECT = Path(__file__).with_name("data") / "scene.fx"
+HOST_OVERRIDES = {"quadtexoffset": 0.0}   # parameter (lower case) -> value the host gives it
 
 
 class RenderError(Exception):
-    """The effect cannot be rendered; the message holds the diagnostics or the reason."""
-
-
-_GL_BLEND = {1: "ZERO", 2: "ONE", 3: "SRC_COLOR", 4: "ONE_MINUS_SRC_COLOR", 5: "SRC_ALPHA",
-             6: "ONE_MINUS_SRC_ALPHA", 7: "DST_ALPHA", 8: "ONE_MINUS_DST_ALPHA", 9: "DST_COLOR",
-             10: "ONE_MINUS_DST_COLOR", 11: "SRC_ALPHA_SATURATE"}
-_GL_DEPTH_FUNC = {1: "never", 2: "<", 3: "==", 4: "<=", 5: ">", 6: "!=", 7: ">=", 8: "always"}
-_SCRIPT_COMMANDS_RUN = {"Pass", "Draw", "Technique"}
+    """The effect cannot be rendered; the message names the effect, technique, pass or resource."""
 
 
 @dataclass
 class Frame:
-    image: np.ndarray            # (H, W, 4) uint8, row 0 at the top
+    image: np.ndarray | None     # (H, W, 4) uint8, row 0 at the top; None when not read
     warnings: list[str] = field(default_factory=list)
+    cpu_ms: float = 0.0          # time spent issuing the frame, read-back included
+    hdr: np.ndarray | None = None  # (H, W, 4) float32 when the back buffer is a float format
+
+
+def _confined_resolver(path: Path, options: Options | None):
+    """ResourceName → file, inside the effect's tree, the -I directories and the allowed paths
+    only (fxc/paths.py); a refusal raises, and the texture becomes a stand-in with the reason."""
+    confinement = (options or Options()).confinement(str(path))
+
+    def resolve(name: str) -> Path:
+        found = resolve_path(path.parent, name)
+        reason = confinement.refusal(name, str(found))
+        if reason is not None:
+            raise TextureError(f"refused: {reason}")
+        return found
+
+    return resolve
+
+
+class _Compiled:
+    """One compiled effect on a context: programs, reflection, textures, vertex arrays."""
+
+    def __init__(self, runner: "EffectRunner", path: Path, options: Options | None):
+        result = compile_file(str(path), "glsl330", options)
+        if not result.ok:
+            raise RenderError(render_all(result.diags))
+        self.path, self.effect, self.reflection = path, result.effect, result.reflection()
+        self.ctx = runner.ctx
+        self.programs: dict[tuple[str, str], object] = {}
+        self.sources = {(cp.technique, cp.name): dict(cp.sources) for cp in result.passes}
+        self.vaos: dict = {}
+        self.state_cache: dict = {}
+        self.state_refs: dict = {}
+        try:
+            for cp in result.passes:
+                try:
+                    self.programs[(cp.technique, cp.name)] = self.ctx.program(vertex_shader=cp.sources["vs"],
+                                                                              fragment_shader=cp.sources["ps"])
+                except Exception as e:  # moderngl raises the driver's log as a plain Exception
+                    raise RenderError(f"{path}: technique '{cp.technique}', pass '{cp.name}': the GL driver "
+                                      f"rejects the program:\n{e}") from None
+        except RenderError:
+            self.release()
+            raise
+        self.passes = {(t["name"], p["name"]): p for t in self.reflection["techniques"] for p in t["passes"]}
+        self.objects = {p["name"]: p["states"] for p in self.reflection["parameters"] if p.get("states")}
+        self.textures = TextureStore(self.ctx, self.effect, path.parent, runner.warn,
+                                     _confined_resolver(path, options), options)
+
+    def release(self) -> None:
+        for vao in self.vaos.values():
+            for buf in vao.extra:
+                buf.release()
+            vao.release()
+        for prog in self.programs.values():
+            prog.release()
+        self.vaos.clear()
+        self.programs.clear()
+        if hasattr(self, "textures"):
+            self.textures.release()
 
 
 class EffectRunner:
-    """Compiles an effect once and renders frames of one of its techniques."""
+    """Compiles an effect once and renders frames of its techniques."""
 
-    def __init__(self, path: str, *, size=(512, 512), mesh="sphere", ctx=None, options: Options | None = None):
+    def __init__(self, path: str, *, size=(512, 512), mesh="sphere", ctx=None, options: Options | None = None,
+                 scissor: tuple[int, int, int, int] | None = None, profile: bool = False,
+                 back_format: str = "A8R8G8B8"):
         self.path = Path(path)
-        self.size = tuple(size)
+        self.size = (int(size[0]), int(size[1]))
         self.ctx = ctx or create_context()
-        self.result = compile_file(str(self.path), "glsl330", options)
-        if not self.result.ok:
-            raise RenderError(render_all(self.result.diags))
-        self.effect = self.result.effect
-        self.reflection = self.result.reflection()
         self.warnings: list[str] = []
-        self.mesh = meshes.mesh(mesh)
+        self.main = _Compiled(self, self.path, options)
+        self.effect = self.main.effect
+        self.reflection = self.main.reflection
+        self.scene_effect: _Compiled | None = None
+        self.mesh = meshes.mesh(mesh) if isinstance(mesh, str) else mesh
         self.quad = meshes.fullscreen_quad()
-        self.programs = {}
-        for cp in self.result.passes:
-            self.programs[(cp.technique, cp.name)] = self.ctx.program(vertex_shader=cp.sources["vs"],
-                                                                      fragment_shader=cp.sources["ps"])
-        self.textures: dict[str, object] = {}
-        self.color = self.ctx.texture(self.size, 4)
-        self.depth = self.ctx.depth_renderbuffer(self.size)
-        self.fbo = self.ctx.framebuffer([self.color], self.depth)
-        self.vaos: dict = {}
+        try:
+            self.targets = EffectTargets(self.ctx, target_specs(self.effect, self.warn))
+        except TargetError as e:
+            self.main.release()
+            raise RenderError(f"{self.path}: {e}") from None
+        self.pool = SurfacePool.of(self.ctx)
+        # a float back buffer (tests) keeps NaN and values past 1 visible in Frame.hdr
+        self.back = self.pool.acquire(self.size, FORMATS.get(back_format, DEFAULT_COLOR), "back buffer")
+        self.back_depth = self.pool.acquire(self.size, DEFAULT_DEPTH, "back buffer depth")
+        self.fbos: dict[tuple, object] = {}
+        self.scissor_rect = scissor           # Direct3D's (left, top, width, height); None: the whole target
+        self.frame_index = 0
+        self.loop_values: dict[str, float] = {}
+        self.dirty_mips: set[str] = set()
+        self.active = self.main
+        self._frame_params: dict = {}
+        self._scene: Scene | None = None
+        # GPU time of each draw, by (technique, pass), from timer queries made once per pass
+        self.profile = profile
+        self.queries: dict[tuple[str, str], object] = {}
+        self.pass_times: dict[tuple[str, str], list[int]] = {}
+
+    # ------------------------------------------------------------------ the public face
+
+    def technique_names(self) -> list[str]:
+        return [t.name for t in self.effect.techniques]
+
+    def render(self, technique: str | None = None, params: dict | None = None, time: float = 0.0,
+               scene: Scene | None = None, read: bool = True) -> Frame:
+        """One frame; `read=False` skips reading the back buffer (timing runs), image is None."""
+        start = _time.perf_counter()
+        tech = self.pick_technique(technique)
+        try:
+            self._frame_params = check_params(self.effect, params or {}, self.warn)
+        except ParameterError as e:
+            raise RenderError(f"{self.path}: {e}") from None
+        self._scene = scene or Scene()
+        self._scene.time = time
+        self._scene.frame = self.frame_index
+        try:
+            self.targets.ensure(self.size)
+        except TargetError as e:
+            raise RenderError(f"{self.path}: {e}") from None
+        if self.targets.fresh:
+            self.fbos = {k: v for k, v in self.fbos.items() if not self._stale(k)}
+            for name in sorted(self.targets.fresh):
+                self._clear_surface(self.targets.get(name))
+            self.targets.fresh.clear()
+        self.colors: list[str | None] = [None, None, None, None]
+        self.depth: str | None = None
+        self.clear_values = {"Color": (0.0, 0.0, 0.0, 0.0), "Depth": 1.0, "Stencil": 0}
+        if self.frame_index == 0 or self._object_effect():
+            self._clear_back_buffer()
+        self.loop_values = {}
+        try:
+            Interpreter(self, tech).run()
+        except ScriptError as e:
+            raise RenderError(f"{self.path}: technique '{tech.name}': {e}") from None
+        data = hdr = None
+        if read:
+            w, h = self.size
+            if self.back.format.dtype == "f1":
+                data = np.frombuffer(self.back.texture.read(), "u1").reshape(h, w, 4).copy()
+            else:
+                kind = {"f2": "f2", "f4": "f4", "nu2": "u2"}[self.back.format.dtype]
+                hdr = np.frombuffer(self.back.texture.read(), kind).reshape(h, w, 4).astype("f4")
+                data = (np.clip(np.nan_to_num(hdr), 0.0, 1.0) * 255 + 0.5).astype("u1")
+        self.frame_index += 1
+        return Frame(data, list(self.warnings), (_time.perf_counter() - start) * 1000, hdr)
+
+    def allocations(self) -> dict:
+        """What this runner holds on the GPU: the effect's targets, the pool, framebuffers."""
+        return {"targets": self.targets.report(), "pool": self.pool.report(), "framebuffers": len(self.fbos)}
+
+    def target_images(self) -> dict[str, np.ndarray]:
+        """Every render target's level 0, row 0 at the top: colour as stored (uint8 or float32
+        components), depth as float32."""
+        out = {}
+        for name, surface in self.targets.surfaces.items():
+            if surface.format.depth:
+                out[name] = glraw.with_depth_only(surface.depth_name, surface.format.stencil,
+                                                  lambda s=surface: glraw.read_depth(*s.size))
+            else:
+                tex = surface.texture
+                dtype = {"f1": "u1", "nu2": "u2", "f2": "f2", "f4": "f4"}[surface.format.dtype]
+                raw = np.frombuffer(tex.read(), dtype)
+                out[name] = raw.reshape(surface.size[1], surface.size[0], surface.format.components).copy()
+        return out
+
+    def pick_technique(self, name: str | None) -> Technique:
+        if name is None:
+            name = self._scripted_technique()
+        tech = self.effect.technique(name)
+        if tech is None:
+            raise RenderError(f"{self.path}: the effect has no technique '{name}' "
+                              f"(it has: {', '.join(self.technique_names())})")
+        return tech
+
+    def release(self) -> None:
+        for obj in list(self.fbos.values()) + list(self.queries.values()):
+            obj.release()
+        self.fbos.clear()
+        self.queries.clear()
+        self.targets.release()
+        self.main.release()
+        if self.scene_effect is not None:
+            self.scene_effect.release()
+        self.pool.give_back(self.back)
+        self.pool.give_back(self.back_depth)
+
+    def warn(self, message: str) -> None:
+        if message not in self.warnings:
+            self.warnings.append(message)
+
+    # ------------------------------------------------------------------ technique choice
+
+    def _scripted_technique(self) -> str:
+        """The global script's `Technique=`: a name, or `Sel?A:B` — a parameter picks, or the
+        options are candidates tried in order (reference/DXSAS.md §4.1)."""
+        first = self.effect.techniques[0].name
+        command = next((c for c in self.effect.script or () if c.command == "Technique"), None)
+        if command is None:
+            return first
+        sel, sep, options = command.value.partition("?")
+        if not sep:
+            return sel
+        choices = options.split(":")
+        param = self.effect.parameter(sel)
+        if param is not None:
+            v = self.number(sel)
+            index = (0 if v else 1) if isinstance(param.value, bool) or str(param.type) == "bool" else int(v)
+            if 0 <= index < len(choices):
+                return choices[index]
+            raise RenderError(f"{self.path}: 'Technique={command.value}': '{sel}' = {v} picks no option")
+        return next((c for c in choices if self.effect.technique(c) is not None), first)
+
+    def _object_effect(self) -> bool:
+        g = next((p for p in self.effect.parameters if (p.semantic or "").upper() == "STANDARDSGLOBAL"), None)
+        cls = g.annotation("ScriptClass") if g is not None else None
+        return cls is None or str(cls.value).lower() != "scene"
 
     # ------------------------------------------------------------------ parameters
 
-    def value_of(self, uniform: dict, scene: Scene, params: dict):
-        name = uniform["parameter"]
-        if name in params:
-            return params[name]
-        param = self.effect.parameter(name)
-        semantic = uniform.get("semantic")
-        aspect = self.size[0] / self.size[1]
+    def value_of(self, name: str, semantic: str | None):
+        if name in self.loop_values:
+            return self.loop_values[name]
+        if name in self._frame_params:
+            return self._frame_params[name]
+        param = self.active.effect.parameter(name)
+        scene = self._scene or Scene()
         if semantic:
-            m = matrix_for(semantic, scene, aspect)
+            m = matrix_for(semantic, scene, self.size[0] / self.size[1])
             if m is not None:
                 return m
             s = scalar_for(semantic, scene, self.size)
@@ -88,20 +293,37 @@ class EffectRunner:
             v = light_value(semantic, obj.value, scene)
             if v is not None:
                 return v
+        if name.lower() in HOST_OVERRIDES:
+            return HOST_OVERRIDES[name.lower()]
         return param.value if param is not None else None
 
-    def upload(self, prog, scene: Scene, params: dict, pass_info: dict) -> None:
-        for u in pass_info["uniforms"]:
+    def number(self, parameter: str) -> float:
+        param = self.active.effect.parameter(parameter)
+        if param is None:
+            raise ScriptError(f"no parameter '{parameter}'")
+        v = self.value_of(parameter, param.semantic)
+        if isinstance(v, (tuple, list, np.ndarray)):
+            v = np.asarray(v).reshape(-1)[0]
+        if v is None:
+            raise ScriptError(f"parameter '{parameter}' has no value")
+        return float(v)
+
+    def set_number(self, parameter: str, value: float) -> None:
+        if self.active.effect.parameter(parameter) is None:
+            raise ScriptError(f"no parameter '{parameter}'")
+        self.loop_values[parameter] = float(value)
+
+    def _upload(self, prog, info: dict) -> None:
+        for u in info["uniforms"]:
             name = u["glsl"]
             if name not in prog:
                 continue  # optimised away by the driver
-            value = self.value_of(u, scene, params)
+            value = self.value_of(u["parameter"], u.get("semantic"))
             if value is None:
                 continue
             member = prog[name]
-            arr = np.asarray(value, dtype="f8")
             n = getattr(member, "dimension", 1) * max(1, getattr(member, "array_length", 1))
-            flat = arr.flatten()
+            flat = np.asarray(value, dtype="f8").reshape(-1)
             if flat.size < n:  # a float3 parameter given as float4 (lights), or a short default
                 flat = np.concatenate([flat, np.zeros(n - flat.size)])
             flat = flat[:n]
@@ -110,167 +332,215 @@ class EffectRunner:
             else:
                 member.value = float(flat[0]) if n == 1 else tuple(float(x) for x in flat)
 
-    # ------------------------------------------------------------------ textures
+    # ------------------------------------------------------------------ targets and framebuffers
 
-    def texture_for(self, sampler: dict):
-        name = sampler.get("texture")
-        if name in self.textures:
-            return self.textures[name]
-        param = self.effect.parameter(name) if name else None
-        resource = param.annotation("ResourceName") if param else None
-        kind = sampler["glsl_type"]
-        tex = None
-        if resource is not None and isinstance(resource.value, str) and kind == "sampler2D":
-            file = (self.path.parent / resource.value.replace("\\", "/"))
-            try:
-                from PIL import Image
-                img = Image.open(file).convert("RGBA")
-                tex = self.ctx.texture(img.size, 4, img.tobytes())  # top row first: uv (0,0) top-left
-                tex.build_mipmaps()
-            except (OSError, ValueError) as e:
-                self.warn(f"texture '{name}': cannot load '{resource.value}' ({e}); using a stand-in")
-        elif resource is None and param is not None:
-            self.warn(f"texture '{name}' has no ResourceName; using a stand-in")
-        if tex is None:
-            if kind != "sampler2D":
-                self.warn(f"texture '{name}': {kind} textures are not loaded yet; using a stand-in")
-            tex = self.stand_in(kind)
-        self.textures[name] = tex
-        return tex
+    def _surface(self, name: str, semantic: str):
+        spec = self.targets.specs.get(name)
+        if spec is None or (semantic == DEPTH_SEMANTIC) != spec.depth:
+            kind = "RENDERDEPTHSTENCILTARGET" if semantic == DEPTH_SEMANTIC else "RENDERCOLORTARGET"
+            raise ScriptError(f"'{name}' is not a {kind} texture of the effect")
+        return self.targets.get(name)
 
-    def stand_in(self, kind: str):
-        """A visible magenta and black checkerboard: a missing texture must not look right."""
-        check = (np.indices((8, 8)).sum(0) % 2)[..., None]
-        rgba = np.where(check, [255, 0, 255, 255], [0, 0, 0, 255]).astype("u1")
-        if kind == "samplerCube":
-            tex = self.ctx.texture_cube((8, 8), 4)
-            for face in range(6):
-                tex.write(face, rgba.tobytes())
-            return tex
-        if kind == "sampler3D":
-            return self.ctx.texture3d((8, 8, 8), 4, np.repeat(rgba[None], 8, 0).tobytes())
-        return self.ctx.texture((8, 8), 4, rgba.tobytes())
+    def _stale(self, key: tuple) -> bool:
+        live = {id(s) for s in self.targets.surfaces.values()} | {id(self.back), id(self.back_depth)}
+        return any(k not in live for k in (*key[0], key[1]) if k is not None)
 
-    def apply_sampler_states(self, tex, states: list[dict]) -> None:
-        st = {s["name"]: s["text"].lower() for s in states}
-        minf, magf, mipf = st.get("MinFilter", "point"), st.get("MagFilter", "point"), st.get("MipFilter", "none")
-        import moderngl
-        lin = {"linear", "anisotropic"}
-        mag = moderngl.LINEAR if magf in lin else moderngl.NEAREST
-        if mipf in ("none", "0"):
-            mn = moderngl.LINEAR if minf in lin else moderngl.NEAREST
-        elif mipf == "point":
-            mn = moderngl.LINEAR_MIPMAP_NEAREST if minf in lin else moderngl.NEAREST_MIPMAP_NEAREST
+    def _bound(self):
+        """The colour surfaces and the depth surface bound now."""
+        colors = [self.back if self.colors[0] is None else self._surface(self.colors[0], COLOR_SEMANTIC)]
+        for name in self.colors[1:]:
+            if name is not None:
+                colors.append(self._surface(name, COLOR_SEMANTIC))
+        depth = self.back_depth if self.depth is None else self._surface(self.depth, DEPTH_SEMANTIC)
+        if depth.size[0] < colors[0].size[0] or depth.size[1] < colors[0].size[1]:
+            self.warn(f"depth-stencil target '{self.depth}' ({depth.size[0]}x{depth.size[1]}) is smaller than the "
+                      f"colour target ({colors[0].size[0]}x{colors[0].size[1]}); Direct3D 9 refuses that, "
+                      "so the draw goes without a depth buffer")
+            depth = None
+        return colors, depth
+
+    def _framebuffer(self, colors: tuple[int, ...], depth: int | None):
+        key = (colors, depth)
+        fbo = self.fbos.get(key)
+        if fbo is None:
+            by_id = {id(s): s for s in (*self.targets.surfaces.values(), self.back, self.back_depth)}
+            surfaces = [by_id[c] for c in colors]
+            d = by_id.get(depth) if depth is not None else None
+            fbo = self.ctx.framebuffer([s.texture for s in surfaces])
+            if d is not None:
+                problem = glraw.attach_depth(fbo.glo, d.depth_name, d.format.stencil)
+                if problem:
+                    fbo.release()
+                    raise RenderError(f"{self.path}: cannot bind the render targets: {problem}")
+            self.fbos[key] = fbo
+        return fbo
+
+    def _use_bound(self):
+        colors, depth = self._bound()
+        fbo = self._framebuffer(tuple(id(s) for s in colors), id(depth) if depth is not None else None)
+        fbo.viewport = (0, 0, *colors[0].size)
+        fbo.use()
+        return fbo, colors, depth
+
+    def _clear_surface(self, surface) -> None:
+        if surface.format.depth:
+            stencil = 0 if surface.format.stencil else None
+            glraw.with_depth_only(surface.depth_name, surface.format.stencil,
+                                  lambda: glraw.clear_depth_stencil(1.0, stencil))
         else:
-            mn = moderngl.LINEAR_MIPMAP_LINEAR if minf in lin else moderngl.NEAREST_MIPMAP_LINEAR
-        if hasattr(tex, "filter"):
-            tex.filter = (mn, mag)
-        for axis, attr in (("AddressU", "repeat_x"), ("AddressV", "repeat_y")):
-            mode = st.get(axis, "wrap")
-            if mode not in ("wrap", "clamp"):
-                self.warn(f"sampler state {axis} = {mode} is not honoured yet (wrap used)")
-                mode = "wrap"
-            if hasattr(tex, attr):
-                setattr(tex, attr, mode == "wrap")
-        if "MaxAnisotropy" in st and hasattr(tex, "anisotropy"):
-            tex.anisotropy = float(st["MaxAnisotropy"])
+            fbo = self._framebuffer((id(surface),), None)
+            fbo.use()
+            glraw.scissor_off()
+            glraw.color_masks([(True,) * 4])
+            glraw.clear_color(0, (0.0, 0.0, 0.0, 1.0 if surface.format.keep_alpha else 0.0))
 
-    # ------------------------------------------------------------------ states
+    def _clear_back_buffer(self) -> None:
+        fbo = self._framebuffer((id(self.back),), id(self.back_depth))
+        fbo.use()
+        glraw.scissor_off()
+        glraw.color_masks([(True,) * 4])
+        glraw.clear_color(0, (0.2, 0.2, 0.25, 1.0))
+        glraw.clear_depth_stencil(1.0, 0)
 
-    def apply_states(self, states: list[dict]) -> None:
-        """Direct3D's defaults first, then the pass's states: nothing leaks between passes."""
+    # ------------------------------------------------------------------ the script host
+
+    def bind_color(self, slot: int, target: str | None) -> None:
+        if target is not None:
+            self._surface(target, COLOR_SEMANTIC)
+        if slot > 0 and self.colors[0] is None and target is not None:
+            raise ScriptError(f"RenderColorTarget{slot}={target} while slot 0 is the back buffer; bind a "
+                              "RENDERCOLORTARGET to slot 0 first")
+        self.colors[slot] = target
+        if slot == 0 and target is None:
+            self.colors[1:] = [None, None, None]
+
+    def bind_depth(self, target: str | None) -> None:
+        if target is not None:
+            self._surface(target, DEPTH_SEMANTIC)
+        self.depth = target
+
+    def set_clear(self, what: str, parameter: str) -> None:
+        param = self.active.effect.parameter(parameter)
+        if param is None:
+            raise ScriptError(f"'ClearSet{what}={parameter}': no parameter '{parameter}'")
+        v = np.asarray(self.value_of(parameter, param.semantic), "f8").reshape(-1)
+        if what == "Color":
+            self.clear_values["Color"] = tuple(float(x) for x in (list(v) + [0.0, 0.0, 0.0, 1.0][len(v):])[:4])
+        elif what == "Depth":
+            self.clear_values["Depth"] = float(v[0])
+        else:
+            self.clear_values["Stencil"] = int(v[0])
+
+    def clear(self, what: str, slot: int) -> None:
+        fbo, colors, depth = self._use_bound()
+        glraw.scissor_off()
+        if what == "Color":
+            if slot >= len(colors):
+                self.warn(f"'Clear=Color{slot}': no render target is bound to slot {slot}")
+                return
+            glraw.color_masks([(True,) * 4] * len(colors))
+            rgba = list(self.clear_values["Color"])
+            if colors[slot].format.keep_alpha:
+                rgba[3] = 1.0
+            glraw.clear_color(slot, rgba)
+        elif depth is not None:
+            if what == "Depth":
+                glraw.clear_depth_stencil(self.clear_values["Depth"], None)
+            elif depth.format.stencil:
+                glraw.clear_depth_stencil(None, self.clear_values["Stencil"])
+
+    def external(self, what: str) -> None:
+        if self.scene_effect is None:
+            try:
+                self.scene_effect = _Compiled(self, SCENE_EFFECT, None)
+            except RenderError as e:
+                raise RenderError(f"the runtime's default scene does not compile: {e}") from None
+        outer, saved = self.active, dict(self.loop_values)
+        self.active, self.loop_values = self.scene_effect, {}
+        try:
+            tech = self.scene_effect.effect.techniques[0]
+            Interpreter(self, tech).run()
+        finally:
+            self.active, self.loop_values = outer, saved
+
+    def draw(self, p: Pass, what: str) -> None:
+        compiled = self.active
+        tech = next(t for t in compiled.effect.techniques if p in t.passes)
+        info = compiled.passes[(tech.name, p.name)]
+        prog = compiled.programs[(tech.name, p.name)]
+        key = (tech.name, p.name)
+        refs = compiled.state_refs.get(key)
+        if refs is None:
+            refs = compiled.state_refs[key] = sorted(S.parameter_refs(info["states"], compiled.objects))
+        values = {r: self.value_of(r, None) for r in refs}
+        cache_key = (key, tuple(str(values[r]) for r in refs))
+        state = compiled.state_cache.get(cache_key)
+        if state is None:
+            profile = next(iter(info["stages"].values()))["profile"]
+            d3d10 = int(profile.split("_")[1]) >= 4 if "_" in profile else False
+            objects = {n: S.bind_refs(f, values) for n, f in compiled.objects.items()}
+            state = S.resolve(S.bind_refs(info["states"], values), objects, d3d10,
+                              lambda m: self.warn(f"technique '{tech.name}', pass '{p.name}': {m}"))
+            compiled.state_cache[cache_key] = state
+        colors, depth = self._bound()
+        fmt = depth.format if depth is not None else DEFAULT_DEPTH
+        bias_unit = self._bias_unit(fmt)  # measured before binding: the probe draws elsewhere
+        fbo, colors, depth = self._use_bound()
+        keep = tuple(i for i, s in enumerate(colors) if s.format.keep_alpha)
+        S.apply(self.ctx, state, len(colors), self._scissor(colors[0].size), keep, bias_unit, fmt.bias_step)
+        self._upload(prog, info)
+        written = {self.colors[i] for i in range(len(colors)) if self.colors[i]} | {self.depth}
+        for unit, s in enumerate(info["samplers"]):
+            tex = self._texture(compiled, s, written, tech, p)
+            compiled.textures.sampler(s).use(location=unit)
+            tex.use(location=unit)
+            if s["glsl"] in prog:
+                prog[s["glsl"]].value = unit
+        mesh = self.quad if what == "Buffer" else self.mesh
+        if self.profile and compiled is self.main:
+            query = self.queries.get(key)
+            if query is None:
+                query = self.queries[key] = glraw.TimerQuery()
+            with query:
+                self._draw_mesh(compiled, prog, mesh, info)
+            self.pass_times.setdefault(key, []).append(query.elapsed)
+        else:
+            self._draw_mesh(compiled, prog, mesh, info)
+        for i in range(len(colors)):
+            if self.colors[i] is not None and colors[i].levels > 1:
+                self.dirty_mips.add(self.colors[i])
+
+    def _bias_unit(self, fmt) -> float:
+        """The z offset of one GL polygon-offset unit on a depth buffer of this format: GL
+        leaves it to the driver, so it is measured once per context and format."""
+        units = self.ctx.extra.setdefault("fxc.bias_units", {}) if isinstance(self.ctx.extra, dict) else {}
+        if fmt.name not in units:
+            units[fmt.name] = _measure_bias_unit(self.ctx, fmt)
+        return units[fmt.name]
+
+    def _scissor(self, size):
+        if self.scissor_rect is None:
+            return (0, 0, *size)
+        x, y, w, h = self.scissor_rect
+        return (x, size[1] - y - h, w, h)  # Direct3D's top-left rectangle in GL's stored rows
+
+    def _texture(self, compiled: _Compiled, s: dict, written: set, tech, p):
+        name = s.get("texture")
+        if name in self.targets.specs and compiled is self.main:
+            if name in written:
+                self.warn(f"technique '{tech.name}', pass '{p.name}' samples '{name}' while drawing into it; "
+                          "the result is undefined (Direct3D unbinds it)")
+            if name in self.dirty_mips:
+                self.targets.get(name).refresh_mipmaps()
+                self.dirty_mips.discard(name)
+            return self.targets.get(name).texture
+        return compiled.textures.texture(name, s["glsl_type"])
+
+    def _draw_mesh(self, compiled: _Compiled, prog, mesh: meshes.Mesh, info: dict) -> None:
         import moderngl
-        ctx = self.ctx
-        s = {x["name"]: x for x in states}
-        flags = 0
-        z = s.get("ZEnable", {"value": 1})["value"]
-        if z:
-            flags |= moderngl.DEPTH_TEST
-        ctx.depth_func = _GL_DEPTH_FUNC.get(s.get("ZFunc", {"value": 4})["value"], "<=")
-        cull = s.get("CullMode", {"value": 3})["value"]  # D3D default: cull counter-clockwise faces
-        if cull in (2, 3):
-            flags |= moderngl.CULL_FACE
-            # with the vertex shader's y flip, GL's CCW front face is D3D's CW one
-            ctx.cull_face = "back" if cull == 3 else "front"
-        if s.get("AlphaBlendEnable", {"value": False})["value"]:
-            flags |= moderngl.BLEND
-            src = _GL_BLEND.get(s.get("SrcBlend", {"value": 2})["value"], "ONE")
-            dst = _GL_BLEND.get(s.get("DestBlend", {"value": 1})["value"], "ZERO")
-            ctx.blend_func = (getattr(moderngl, src), getattr(moderngl, dst))
-        ctx.enable_only(flags)
-        write = s.get("ZWriteEnable", {"value": True})["value"]
-        self.fbo.depth_mask = bool(write)
-        mask = s.get("ColorWriteEnable", {"value": 15})["value"]
-        self.fbo.color_mask = (bool(mask & 1), bool(mask & 2), bool(mask & 4), bool(mask & 8))
-        ctx.wireframe = s.get("FillMode", {"value": 3})["value"] == 2
-        handled = {"ZEnable", "ZFunc", "CullMode", "AlphaBlendEnable", "SrcBlend", "DestBlend", "ZWriteEnable",
-                   "ColorWriteEnable", "FillMode", "AlphaTestEnable", "AlphaFunc", "AlphaRef"}
-        for name in s:
-            if name not in handled:
-                self.warn(f"render state '{name}' is not honoured yet")
 
-    def warn(self, message: str) -> None:
-        if message not in self.warnings:
-            self.warnings.append(message)
-
-    # ------------------------------------------------------------------ rendering
-
-    def technique_names(self) -> list[str]:
-        return [t.name for t in self.effect.techniques]
-
-    def render(self, technique: str | None = None, params: dict | None = None, time: float = 0.0,
-               scene: Scene | None = None) -> Frame:
-        params = params or {}
-        scene = scene or Scene()
-        scene.time = time
-        tech = self.pick_technique(technique)
-        doc = next(t for t in self.reflection["techniques"] if t["name"] == tech.name)
-        self.check_script(doc)
-        self.fbo.use()
-        self.ctx.viewport = (0, 0, *self.size)
-        self.fbo.depth_mask = True
-        self.fbo.color_mask = (True, True, True, True)
-        self.fbo.clear(0.2, 0.2, 0.25, 1.0, depth=1.0)
-        for info in doc["passes"]:
-            prog = self.programs[(tech.name, info["name"])]
-            self.apply_states(info["states"])
-            self.upload(prog, scene, params, info)
-            for unit, s in enumerate(info["samplers"]):
-                tex = self.texture_for(s)
-                self.apply_sampler_states(tex, s["states"])
-                tex.use(location=unit)
-                if s["glsl"] in prog:
-                    prog[s["glsl"]].value = unit
-            buffer_pass = any(c["command"] == "Draw" and c["value"] == "Buffer" for c in info["script"] or ())
-            self.draw(prog, self.quad if buffer_pass else self.mesh, info)
-        data = np.frombuffer(self.fbo.read(components=4), "u1").reshape(self.size[1], self.size[0], 4)
-        return Frame(data.copy(), list(self.warnings))
-
-    def pick_technique(self, name: str | None):
-        if name is None:
-            script = self.effect.script or ()
-            chosen = next((c.value for c in script if c.command == "Technique"), None)
-            name = chosen.split("?")[0] if chosen else self.effect.techniques[0].name
-        tech = self.effect.technique(name)
-        if tech is None:
-            raise RenderError(f"the effect has no technique '{name}' (it has: {', '.join(self.technique_names())})")
-        return tech
-
-    def check_script(self, doc: dict) -> None:
-        for info in doc["passes"]:
-            for c in info["script"] or ():
-                if c["command"] not in _SCRIPT_COMMANDS_RUN:
-                    raise RenderError(f"technique '{doc['name']}', pass '{info['name']}': the Script command "
-                                      f"'{c['command']}' is not run by this runtime yet")
-        for c in doc["script"] or ():
-            if c["command"] not in _SCRIPT_COMMANDS_RUN:
-                raise RenderError(f"technique '{doc['name']}': the Script command '{c['command']}' is not run "
-                                  "by this runtime yet")
-
-    def draw(self, prog, mesh: meshes.Mesh, info: dict) -> None:
-        import moderngl
         key = (id(prog), mesh.name)
-        vao = self.vaos.get(key)
+        vao = compiled.vaos.get(key)
         if vao is None:
             content = []
             for attr in info["vertex_inputs"]:
@@ -279,20 +549,51 @@ class EffectRunner:
                     continue
                 data = mesh.streams.get(sem)
                 if data is None:
-                    self.warn(f"the mesh has no {sem} stream: attribute '{name}' reads (0, 0, 0, 1)")
+                    self.warn(f"the mesh '{mesh.name}' has no {sem} stream: attribute '{name}' reads (0, 0, 0, 1)")
                     continue
                 buf = self.ctx.buffer(np.ascontiguousarray(data, "f4").tobytes())
                 content.append((buf, f"{data.shape[1]}f", name))
             index = self.ctx.buffer(mesh.indices.astype("u4").tobytes()) if mesh.indices is not None else None
             vao = self.ctx.vertex_array(prog, content, index_buffer=index, index_element_size=4)
-            self.vaos[key] = vao
+            vao.extra = [b for b, _, _ in content] + ([index] if index is not None else [])
+            compiled.vaos[key] = vao
         vao.render(moderngl.TRIANGLE_STRIP if mesh.primitive == "triangle_strip" else moderngl.TRIANGLES)
 
-    def release(self) -> None:
-        for obj in list(self.vaos.values()) + list(self.textures.values()) + list(self.programs.values()):
-            obj.release()
-        for obj in (self.fbo, self.color, self.depth):
-            obj.release()
+
+_BIAS_PROBE_UNITS = 4096.0
+
+
+def _measure_bias_unit(ctx, fmt) -> float:
+    """Draws a triangle at depth 0.25 without and with a polygon offset of 4096 units into a small
+    depth target of the format and reads back how far it moved (large enough that the format's
+    rounding is lost in it)."""
+    from .targets import Surface
+
+    surface = Surface(ctx, (4, 4), fmt, 1, "depth-bias probe")
+    prog = ctx.program(vertex_shader="#version 330\nvoid main() { vec2 p = vec2(gl_VertexID & 1, gl_VertexID >> 1);"
+                                     " gl_Position = vec4(p * 4.0 - 1.0, -0.5, 1.0); }",
+                       fragment_shader="#version 330\nvoid main() {}")
+    vao = ctx.vertex_array(prog, [])
+    GL = glraw.gl()
+    try:
+        def probe(units: float) -> float:
+            GL.glViewport(0, 0, 4, 4)
+            glraw.clear_depth_stencil(1.0, 0 if fmt.stencil else None)
+            ctx.enable_only(0)
+            GL.glEnable(GL.GL_DEPTH_TEST)
+            GL.glDepthFunc(GL.GL_ALWAYS)
+            ctx.polygon_offset = (0.0, units)
+            vao.render(vertices=3)
+            ctx.polygon_offset = (0.0, 0.0)
+            return float(glraw.read_depth(4, 4)[1, 1])
+
+        moved = glraw.with_depth_only(surface.depth_name, fmt.stencil,
+                                      lambda: probe(_BIAS_PROBE_UNITS) - probe(0.0))
+        return moved / _BIAS_PROBE_UNITS if moved > 0 else fmt.bias_step
+    finally:
+        vao.release()
+        prog.release()
+        surface.release()
 
 
 def render(path: str, technique: str | None = None, size=(512, 512), mesh: str = "sphere",

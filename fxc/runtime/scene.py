@@ -85,3 +85,5 @@ class Scene:
     world: np.ndarray = field(default_factory=lambda: np.eye(4))
     time: float = 0.0
     elapsed: float = 1.0 / 60
+    frame: int = 0                   # frames rendered before this one (FXCOMPOSER_RESETPULSE on 0)
+    mouse: tuple = (0.0, 0.0)        # 0..1, origin top-left, as NVIDIA's paint effects read it

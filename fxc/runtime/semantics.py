@@ -65,7 +65,8 @@ def light_value(semantic: str | None, object_name: str, scene: Scene):
 
 
 def scalar_for(semantic: str, scene: Scene, size: tuple[int, int]):
-    """Time, viewport and camera semantics; None when the semantic is not one of them."""
+    """Time, viewport, camera, reset and mouse semantics (reference/DXSAS.md §2.3); None when the
+    semantic is not one of them.  The mouse never presses: renders are deterministic."""
     s = semantic.upper()
     if s in ("TIME", "TIMENOW"):
         return scene.time
@@ -73,6 +74,12 @@ def scalar_for(semantic: str, scene: Scene, size: tuple[int, int]):
         return scene.elapsed
     if s in ("VIEWPORTPIXELSIZE", "VIEWPORTSIZE", "RENDERTARGETDIMENSIONS"):
         return np.array(size, "f8")
-    if s in ("CAMERAPOSITION", "VIEWPOSITION", "EYEPOSITION"):
+    if s in ("CAMERAPOSITION", "VIEWPOSITION", "EYEPOSITION", "WORLD_CAMERA_POSITION"):
         return np.array([*scene.camera.position, 1.0])
+    if s == "FXCOMPOSER_RESETPULSE":
+        return scene.frame == 0
+    if s == "MOUSEPOSITION":
+        return np.array([*scene.mouse, 0.0])
+    if s == "LEFTMOUSEDOWN":
+        return np.array([*scene.mouse, 0.0, 0.0])
     return None

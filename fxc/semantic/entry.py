@@ -52,7 +52,18 @@ def _start(node) -> int:
 
 def _profile_model(profile: str) -> float:
     from .techniques import profile_model
+    if _fill(profile):
+        return 3.0  # D3DX runs texture fill shaders on the CPU: checked with ps_3_0's limits
     return profile_model(profile) or 2.0
+
+
+def _fill(profile: str) -> bool:
+    return profile.lower().startswith("tx_")
+
+
+def _rule_stage(binding) -> str:
+    """The stage whose intrinsics a shader may call: texture fill shaders (tx_1_0) have their own."""
+    return "tx" if _fill(binding.profile) else binding.stage
 
 
 class EntryChecker:
@@ -60,6 +71,17 @@ class EntryChecker:
         self.c = checker
         self.bodies = {f.decl.uid: f.body for f in module.functions}
         self.reported: set = set()
+        self._staged: dict[int, list] = {}  # function uid -> its nodes stage rules look at
+
+    def _stage_nodes(self, uid: int, body) -> list:
+        """The intrinsic calls, method calls and discards of a body, in source order."""
+        nodes = self._staged.get(uid)
+        if nodes is None:
+            kinds = (ir.IntrinsicCall, ir.MethodCall, ir.Discard)
+            # the sort is stable: the same order as sorting every node and keeping these
+            nodes = self._staged[uid] = sorted((n for n in ir.walk(body) if isinstance(n, kinds)),
+                                               key=_start)
+        return nodes
 
     def error(self, code, message, span, *notes):
         key = (code, message, span.start if span else None)
@@ -73,7 +95,7 @@ class EntryChecker:
         the intrinsics it reaches.  What depends on the other stages waits for the pass."""
         sm = _profile_model(binding.profile)
         self.signature(decl, binding.stage, sm)
-        self.stage_rules(decl, binding.stage, sm, binding.profile, where)
+        self.stage_rules(decl, _rule_stage(binding), sm, binding.profile, where)
 
     def check_pass(self, shaders, where: str) -> None:
         """shaders: (ShaderBinding, FunctionDecl) pairs of one pass."""
@@ -81,7 +103,7 @@ class EntryChecker:
         for binding, decl in shaders:
             sm = _profile_model(binding.profile)
             ins, outs = self.signature(decl, binding.stage, sm)
-            self.stage_rules(decl, binding.stage, sm, binding.profile, where)
+            self.stage_rules(decl, _rule_stage(binding), sm, binding.profile, where)
             sigs[binding.stage] = (ins, outs, decl, sm)
         if "vs" in sigs and "gs" not in sigs:  # with a geometry shader, the GS emits the position
             ins, outs, decl, _ = sigs["vs"]
@@ -179,7 +201,7 @@ class EntryChecker:
             body = self.bodies.get(uid)
             if body is None:
                 continue
-            for node in sorted(ir.walk(body), key=_start):  # report in source order
+            for node in self._stage_nodes(uid, body):  # report in source order
                 if isinstance(node, (ir.IntrinsicCall, ir.MethodCall)):
                     row = node.resolved.intrinsic
                     if row.stages is not None and stage not in row.stages:

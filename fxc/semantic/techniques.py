@@ -20,7 +20,7 @@ from .entry import EntryChecker
 from .fold import NotConstant, fold
 from .script import parse_script
 
-_PROFILE = re.compile(r"(vs|ps|gs|hs|ds|cs)_([1-5])_(0|1|a|b|sw|x)(?:_level_9_[1-3])?\Z", re.I)
+_PROFILE = re.compile(r"(vs|ps|gs|hs|ds|cs|tx)_([1-5])_(0|1|a|b|sw|x)(?:_level_9_[1-3])?\Z", re.I)
 STAGE_OF_STATE = {"vertexshader": "vs", "pixelshader": "ps", "geometryshader": "gs",
                   "hullshader": "hs", "domainshader": "ds", "computeshader": "cs"}
 SET_SHADER_CALLS = {"setvertexshader": "vs", "setpixelshader": "ps", "setgeometryshader": "gs",
@@ -33,7 +33,8 @@ STAGE_NAMES = {"vs": "vertex", "ps": "pixel", "gs": "geometry", "hs": "hull", "d
 
 
 def profile_model(profile: str) -> float | None:
-    """vs_3_0 -> 3.0, ps_2_b -> 2.0, ps_4_1 -> 4.1; None when it is not a shader profile."""
+    """vs_3_0 -> 3.0, ps_2_b -> 2.0, ps_4_1 -> 4.1, tx_1_0 (texture fill) -> 1.0; None when it is
+    not a shader profile."""
     m = _PROFILE.match(profile)
     if not m:
         return None
@@ -414,17 +415,20 @@ class EffectBuilder:
     def compile(self, stage: str, profile: str, entry: str, args, span):
         """(ShaderBinding, the entry's FunctionDecl), or _FAILED after an error."""
         sm = profile_model(profile)
-        if sm is None or profile.lower()[:2] != stage:
+        fill = profile.lower()[:3] == "tx_" and stage == "ps"  # texture fill shader (tx_1_0), drawn as a pixel shader
+        if sm is None or profile.lower()[:2] != stage and not fill:
             want = f"{stage}_2_0, {stage}_3_0, {stage}_4_0 or {stage}_5_0" if stage in ("vs", "ps") else f"{stage}_4_0 or {stage}_5_0"
             self.error("bad-profile", f"'{profile}' is not a {STAGE_NAMES[stage]} shader profile; use {want}", span)
             return _FAILED
-        if sm < 2.0:
+        if sm < 2.0 and not fill:
             self.error("unsupported", f"shader model 1 profile '{profile}' is not supported; use {stage}_2_0 or later", span)
             return _FAILED
         group = self.c.globals.lookup(entry)
         if not isinstance(group, FunctionGroup):
             hint = self.c.did_you_mean(entry, functions=True, with_intrinsics=False)  # entry points are user functions
             self.error("undeclared", f"undeclared entry point '{entry}'{hint}", span)
+            return _FAILED
+        if not group.decls:  # every declaration of it had errors, reported where it is declared
             return _FAILED
         bound_args = []
         for a in args:
