@@ -351,3 +351,49 @@ def test_mutant_float1_member_passed_as_a_float2():
             "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); "
             "SetPixelShader(CompileShader(ps_4_0, PS())); } }\n")
     assert_all_pass([Input("mut/1/122", text, GENERATED_NAME, t) for t in TARGETS])
+
+
+def test_campaign_pixel_input_written_by_a_geometry_shader():
+    """Found by a campaign (mut/2027/1088): a pixel input that only the geometry shader writes
+    had no location, which Vulkan GLSL (glsl450) requires."""
+    text = ("struct V { float4 p : SV_Position; };\n"
+            "struct G { float4 p : SV_Position; float2 uv : TEXCOORD0; };\n"
+            "V VS(float4 p : POSITION) { V o; o.p = p; return o; }\n"
+            "[maxvertexcount(3)] void GS(triangle V i[3], inout TriangleStream<G> s) "
+            "{ for (int k = 0; k < 3; k++) { G g; g.p = i[k].p; g.uv = 0; s.Append(g); } s.RestartStrip(); }\n"
+            "float4 PS(G i) : SV_Target { return i.uv.xyxy; }\n"
+            "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); "
+            "SetGeometryShader(CompileShader(gs_4_0, GS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }\n")
+    assert_all_pass([Input("mut/2027/1088", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+    assert "layout(location = 0) in vec4 v_TEXCOORD0;" in compile_source(text, "t.fx", "glsl450").passes[0].sources["ps"]
+
+
+def test_campaign_out_argument_of_another_type():
+    """Found by a campaign (mut/2027/5160): a float1 passed to an `inout float4` parameter became
+    `Accumulate(vec4(acc), x)`, not a GLSL l-value.  Now a diagnostic at the argument (HLSL
+    converts such an argument in and back out); one of the same GLSL type (float1 for float,
+    half for float) is passed as it is."""
+    text = VS_PS.format(body="float1 acc = 1; Acc(acc, 2); return acc;", sm="3_0")
+    text = "void Acc(inout float4 acc, float4 x) { acc += x; }\n" + text
+    r = compile_source(text, "t.fx", "glsl330")
+    [d] = [d for d in r.diags if d.severity.value == "error"]
+    assert d.code == "unsupported" and d.message.startswith(
+        "an out or inout argument of type 'float1' for a parameter of type 'float4' is not supported")
+    assert d.span.text == "acc"
+    same = "void Acc(inout float acc, float x) { acc += x; }\n" + VS_PS.format(
+        body="float1 acc = 1; Acc(acc, 2); half h = 1; Acc(h, 1); float s1, c1; sincos(h, s1, c1); return acc + h + s1;",
+        sm="3_0")
+    assert_all_pass([Input("mut/2027/5160", same, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+
+
+def test_campaign_bool_vertex_input_and_float3_vpos():
+    """Found by a campaign: a bool vertex input was declared `in bvec2` (mut/2027/14808; GLSL has
+    no bool attributes: it is read as a float of its shape now), and a float3 VPOS was assigned
+    a vec2 (mut/2027/11679; padded with 0 now)."""
+    text = ("void VS(float4 p : POSITION, inout bool2 uv : TEXCOORD0, out float4 o : POSITION) { o = p; }\n"
+            "float4 PS(float2 uv : TEXCOORD0, float3 v : VPOS) : COLOR { return float4(uv, v.z, 1); }\n"
+            "technique T { pass P0 { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }\n")
+    assert_all_pass([Input("mut/2027/14808", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+    r = compile_source(text, "t.fx", "glsl330")
+    assert "layout(location = 1) in vec2 a_TEXCOORD0;" in r.passes[0].sources["vs"]
+    assert "vec3((gl_FragCoord.xy - vec2(0.5)), 0.0)" in r.passes[0].sources["ps"]

@@ -328,8 +328,8 @@ class Emitter:
                 return self.e_Const(ir.Const(dst, convert(e.operand.value, src, dst)))
             except NotConstant:   # an infinity or NaN to an integer: converted where it runs
                 pass
-        if src == dst:
-            return self._expr(e.operand)
+        if src == dst or (T.is_flat_numeric(src) and T.is_flat_numeric(dst) and self.type(src) == self.type(dst)):
+            return self._expr(e.operand)   # (float1 and float, half and float: one GLSL type)
         return self.convert_text(self.expr(e.operand, POSTFIX), src, dst, e.operand), PRIMARY
 
     def convert_text(self, text: str, src: T.Type, dst: T.Type, operand: ir.Expr | None = None) -> str:
@@ -431,7 +431,19 @@ class Emitter:
 
     def e_Call(self, e: ir.Call):
         name = self.fn_names[e.func.uid]
+        for a, param in zip(e.args, e.func.params):
+            if param.direction != "in":
+                self.out_argument(a)
         return f"{name}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
+
+    def out_argument(self, x: ir.Expr) -> None:
+        """An out / inout argument must stay a GLSL l-value: one converted to another GLSL type
+        (HLSL converts it in and back out, with a truncation warning) is not supported."""
+        if isinstance(x, ir.Convert) and T.is_flat_numeric(x.type) and T.is_flat_numeric(x.operand.type) \
+                and self.type(x.type) != self.type(x.operand.type):
+            raise Unsupported(f"an out or inout argument of type '{x.operand.type}' for a parameter of type "
+                              f"'{x.type}' is not supported by the GLSL back end; pass a variable of type "
+                              f"'{x.type}'", x.span)
 
     def e_IntrinsicCall(self, e: ir.IntrinsicCall):
         return self.intrinsic(e.name, e.args, e), PRIMARY
@@ -442,6 +454,10 @@ class Emitter:
     # ------------------------------------------------------------------ intrinsics
 
     def intrinsic(self, name: str, args, e) -> str:
+        resolved = getattr(e, "resolved", None)
+        for x, direction in zip(args, resolved.directions if resolved is not None else ()):
+            if direction != "in":
+                self.out_argument(x)
         a = [self.expr(x, ASSIGN) for x in args]      # as call arguments
         p = [self.expr(x, POSTFIX) for x in args]     # as operands of operators and swizzles
         if name == "mul":

@@ -193,6 +193,10 @@ class StageWriter(Emitter):
         n = T.components(dst)
         if isinstance(dst, T.Vector) and dst.size == 4 and T.components(src) < 4:
             return self.pad(value, src, dst)  # float4 VPOS: (x, y, 0, 1)
+        if isinstance(dst, T.Vector) and not isinstance(src, T.Matrix) and T.components(src) < dst.size:
+            # float3 VPOS: (x, y, 0); GLSL's constructor converts the component type too
+            zero = {"float": "0.0", "int": "0", "uint": "0u", "bool": "false"}.get(self.scalar(dst.kind), "0.0")
+            return f"{self.type(dst)}({value}, {', '.join([zero] * (dst.size - T.components(src)))})"
         sw = "xyzw"[:n]
         part = f"{value}.{sw}" if isinstance(src, T.Vector) and src.size > n else value
         part_t = T.Vector(src.kind, n) if n > 1 else T.Scalar(src.kind)

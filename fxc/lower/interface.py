@@ -35,6 +35,14 @@ def _varying_type(t: T.Type) -> T.Type:
     return T.Vector(T.Kind.FLOAT, 4)
 
 
+def _attribute_type(t: T.Type) -> T.Type:
+    """A vertex input's GLSL type: GLSL has no bool attributes, so a bool input is read as a
+    float of its shape (and converted: non-zero is true)."""
+    if T.kind_of(t) is T.Kind.BOOL and isinstance(t, (T.Scalar, T.Vector)):
+        return T.Scalar(T.Kind.FLOAT) if isinstance(t, T.Scalar) else T.Vector(T.Kind.FLOAT, t.size)
+    return t
+
+
 def _interp(t: T.Type, modifiers) -> str | None:
     kind = T.kind_of(t)
     if kind is not None and (kind.is_int or kind is T.Kind.BOOL):
@@ -56,7 +64,7 @@ def vertex_interface(entry: ir.Function):
                 if sem.startswith("SV_VERTEXID") or sem.startswith("SV_INSTANCEID"):
                     accs.append(Access(path, t, sem, builtin="gl_VertexID" if "VERTEX" in sem else "gl_InstanceID"))
                     continue
-                var = InterfaceVar(f"a_{sem}", sem, t, location)
+                var = InterfaceVar(f"a_{sem}", sem, _attribute_type(t), location)
                 location += 1
                 accs.append(Access(path, t, sem, var))
             inputs[p.uid] = accs
@@ -84,9 +92,14 @@ def _vertex_outputs(parts, varyings) -> list[Access]:
 
 
 def pixel_interface(entry: ir.Function, vs_outputs: dict):
-    """vs_outputs: the paired vertex shader's outputs (semantic -> InterfaceVar), for types."""
+    """vs_outputs: the paired vertex shader's outputs (semantic -> InterfaceVar), for types.
+    An input no vertex output matches (one a geometry shader writes) gets the next free varying
+    location: Vulkan GLSL needs one on every varying."""
     inputs: dict = {}
     outputs: dict = {}
+    taken = {v.location for v in vs_outputs.values() if v.location is not None}
+    free = (k for k in range(64 + len(taken)) if k not in taken)
+    unmatched: dict[str, InterfaceVar] = {}
     for p in entry.decl.params:
         parts: list = []
         _flatten(p.type, p.semantic, (), p.modifiers, parts)
@@ -103,7 +116,10 @@ def pixel_interface(entry: ir.Function, vs_outputs: dict):
                 elif base == "POSITION":
                     accs.append(Access(path, t, sem, builtin="unread-position"))
                 else:
-                    var = vs_outputs.get(sem) or InterfaceVar(f"v_{sem}", sem, _varying_type(t), None, _interp(t, mods))
+                    var = vs_outputs.get(sem) or unmatched.get(sem)
+                    if var is None:
+                        var = unmatched[sem] = InterfaceVar(f"v_{sem}", sem, _varying_type(t), next(free, None),
+                                                            _interp(t, mods))
                     accs.append(Access(path, t, sem, var))
             inputs[p.uid] = accs
         if p.direction in ("out", "inout"):

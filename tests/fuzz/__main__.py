@@ -26,6 +26,7 @@ def _init(validate: bool, out: str) -> None:
     global _validator, _out
     _validator = Validator() if validate else None
     _out = Path(out)
+    judge(make_input("gen/glsl330/warm-up"), None)   # parser tables, catalogues: not an input's time
 
 
 def _file_name(input_id: str) -> str:
