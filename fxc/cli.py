@@ -7,6 +7,7 @@ Exit codes: 0 clean (warnings allowed), 1 errors in the input, 2 usage or I/O pr
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 from typing import Sequence
@@ -75,7 +76,6 @@ def cmd_check(args) -> int:
 
 
 def cmd_compile(args) -> int:
-    import json
 
     from .pipeline import compile_file
 
@@ -190,6 +190,18 @@ def cmd_conformance(args) -> int:
     return EXIT_OK if summary["total"]["failed"] == 0 else EXIT_ERRORS
 
 
+def _size(text: str) -> tuple[int, int] | None:
+    """--size WxH; None (and the message) when it is not two positive numbers."""
+    try:
+        w, h = (int(x) for x in text.lower().split("x"))
+        if w > 0 and h > 0:
+            return w, h
+    except ValueError:
+        pass
+    sys.stderr.write(f"fxc: error: --size takes WxH (two positive numbers), not '{text}'\n")
+    return None
+
+
 def _open_runner(args, size):
     """An EffectRunner for the render commands, or the exit status and a message on stderr."""
     from .runtime.context import ContextError, create_context
@@ -211,17 +223,15 @@ def cmd_render(args) -> int:
     from .runtime.params import ParameterError, parse_assignments
     from .runtime.runner import RenderError
 
-    try:
-        w, h = (int(x) for x in args.size.lower().split("x"))
-    except ValueError:
-        sys.stderr.write(f"fxc: error: --size takes WxH, not '{args.size}'\n")
+    size = _size(args.size)
+    if size is None:
         return EXIT_USAGE
     try:
         params = parse_assignments(args.set)
     except ParameterError as e:
         sys.stderr.write(f"fxc: error: {e}\n")
         return EXIT_USAGE
-    runner, status = _open_runner(args, (w, h))
+    runner, status = _open_runner(args, size)
     if runner is None:
         return status
     from .runtime.params import check_params
@@ -355,10 +365,8 @@ def cmd_gallery(args) -> int:
     from . import gallery
     from .runtime.context import ContextError
 
-    try:
-        w, h = (int(x) for x in args.size.lower().split("x"))
-    except ValueError:
-        sys.stderr.write(f"fxc: error: --size takes WxH, not '{args.size}'\n")
+    size = _size(args.size)
+    if size is None:
         return EXIT_USAGE
     missing = [i for i in args.inputs if not os.path.exists(i)]
     if missing:
@@ -377,7 +385,7 @@ def cmd_gallery(args) -> int:
 
     start = time.perf_counter()
     try:
-        pages = gallery.render_all(args.inputs, args.output, (w, h), args.mesh, progress)
+        pages = gallery.render_all(args.inputs, args.output, size, args.mesh, progress)
     except ContextError as e:
         sys.stderr.write(f"fxc: error: {e}\n")
         return EXIT_USAGE
@@ -391,7 +399,10 @@ def cmd_gallery(args) -> int:
     for what, why in failures:
         sys.stderr.write(f"fxc: error: {what}: {why.strip()}\n")
     n = sum(len(p.entries) for p in pages)
-    sys.stderr.write(f"{n - len(failures)} of {n} techniques rendered in {time.perf_counter() - start:.1f} s: {index}\n")
+    rendered = sum(1 for p in pages for e in p.entries if not e.error)
+    broken = sum(1 for p in pages if p.error)
+    extra = f"; {broken} effect{'s' if broken > 1 else ''} did not compile" if broken else ""
+    sys.stderr.write(f"{rendered} of {n} techniques rendered in {time.perf_counter() - start:.1f} s{extra}: {index}\n")
     return EXIT_ERRORS if failures else EXIT_OK
 
 
