@@ -28,7 +28,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import common  # noqa: E402
 import compile as warm_bench  # noqa: E402
 import glslang_chain  # noqa: E402
-import gpu_compare  # noqa: E402
 import scaling  # noqa: E402
 import startup  # noqa: E402
 from common import ROOT, machine_description, table  # noqa: E402
@@ -47,7 +46,7 @@ def _git_state() -> str:
     return f"{head}{' with uncommitted changes' if dirty else ''}" if head else "unknown"
 
 
-def targets(warm: dict, chain: dict, scale: dict, gpu: dict | None = None) -> str:
+def targets(warm: dict, chain: dict, scale: dict, gpu_row: list[str]) -> str:
     rows = []
     all_ms = sum(r["total"] for r in warm["rows"]) * 1e3 / sum(r["passes"] for r in warm["rows"])
     within = sum(1 for r in warm["rows"] if r["total"] * 1e3 / r["passes"] <= WARM_TARGET_MS)
@@ -76,7 +75,7 @@ def targets(warm: dict, chain: dict, scale: dict, gpu: dict | None = None) -> st
                  f"{scale['rows'][0]['total'] * 1e6 / scale['rows'][0]['lines']:.0f} at "
                  f"{scale['rows'][0]['lines']:,}",
                  ("**met**" if linear else "**not met**") if big["lines"] >= 90000 else "not measured to 100k (--quick)"])
-    rows.append(gpu_compare.target_row(gpu))
+    rows.append(gpu_row)
     return table(["target (issue 9)", "where it stands", "status"], rows, "lll")
 
 
@@ -108,6 +107,7 @@ def main() -> int:
     step("scaling")
     scale = scaling.measure(scaling.SIZES[:2] if q else scaling.SIZES)
     minutes = (time.time() - started) / 60
+    import gpu_compare  # only now: it imports numpy and the runtime, which the benchmarks above do without
 
     doc = f"""# fxc benchmarks
 
@@ -121,7 +121,7 @@ wall clock.  Benchmarks print numbers; they never fail on timing.
 
 ## Targets
 
-{targets(warm, chain, scale, gpu)}
+{targets(warm, chain, scale, gpu_compare.target_row(gpu))}
 
 ## Warm compile (`bench/compile.py`)
 

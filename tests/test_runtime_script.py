@@ -409,3 +409,14 @@ technique T { PASS }
         run(path, params={"Tint": (1, 2)})
     with pytest.raises(RenderError, match=r"no parameter 'gain' \(did you mean 'Gain'\?\)"):
         run(path, params={"gain": 1})
+
+
+def test_identical_passes_of_two_techniques_are_told_apart(tmp_path):
+    # Pass compares by value: the draw must be filed under the technique that runs it
+    body = FLAT + "technique A { " + pass_("P", "Flat()") + " }\ntechnique B { " + pass_("P", "Flat()") + " }"
+    runner = EffectRunner(effect(tmp_path, body), size=(4, 4), mesh="quad", profile=True)
+    try:
+        runner.render("B")
+        assert list(runner.pass_times) == [("B", "P")]
+    finally:
+        runner.release()

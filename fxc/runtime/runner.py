@@ -463,9 +463,8 @@ class EffectRunner:
         finally:
             self.active, self.loop_values = outer, saved
 
-    def draw(self, p: Pass, what: str) -> None:
+    def draw(self, tech: Technique, p: Pass, what: str) -> None:
         compiled = self.active
-        tech = next(t for t in compiled.effect.techniques if p in t.passes)
         info = compiled.passes[(tech.name, p.name)]
         prog = compiled.programs[(tech.name, p.name)]
         key = (tech.name, p.name)

@@ -29,7 +29,7 @@ class Host(Protocol):
     def set_clear(self, what: str, parameter: str) -> None: ...
     def clear(self, what: str, slot: int) -> None: ...
     def external(self, what: str) -> None: ...
-    def draw(self, pass_: Pass, what: str) -> None: ...
+    def draw(self, technique: Technique, pass_: Pass, what: str) -> None: ...
     def number(self, parameter: str) -> float: ...
     def set_number(self, parameter: str, value: float) -> None: ...
     def warn(self, message: str) -> None: ...
@@ -66,7 +66,7 @@ class Interpreter:
 
     def run_pass(self, p: Pass) -> None:
         if p.script is None:
-            self.host.draw(p, "Geometry")
+            self.host.draw(self.technique, p, "Geometry")
         else:
             self.block(p.script, 0, len(p.script), p)
 
@@ -118,7 +118,7 @@ class Interpreter:
         elif name == "Draw":
             if current is None:
                 raise ScriptError(f"'Draw={value}' outside a pass")
-            host.draw(current, value)
+            host.draw(self.technique, current, value)
         elif name in ("LoopGetIndex", "LoopGetCount"):
             if not self.loops:
                 raise ScriptError(f"'{name}={value}' outside a loop")
