@@ -169,14 +169,6 @@ def test_harness_times_out_and_flags_slow_inputs(monkeypatch):
     assert judge(Input("x", make_input("gen/glsl330/ci1").text, GENERATED_NAME), None).verdict == "slow"
 
 
-def test_glslang_limit_is_recognised():
-    log = ("WARNING: 0:2: '#extension' : extension is only partially supported: GL_ARB_gpu_shader5\n"
-           "ERROR: 0:9: 'bitfieldReverse' : no matching overloaded function found\nERROR: 1 compilation errors.")
-    assert harness.glslang_limit("", log)
-    assert not harness.glslang_limit("", log.replace("bitfieldReverse", "mix"))
-    assert not harness.glslang_limit("", "ERROR: 0:9: 'bitfieldReverse' : no matching overloaded function")
-
-
 def test_shrink():
     text = "a\nb\nfloat bad = 1;\nc\n"
     assert harness.shrink(text, lambda t: "bad" in t) == "bad"
@@ -281,13 +273,27 @@ BITS_450 = ("uint3 u = uint3(uv.xyx); uint3 m = firstbithigh(u) + firstbitlow(u)
 
 def test_regression_firstbit_of_uint():
     """findMSB/findLSB return int in GLSL for uint arguments: fxc_sign(findMSB(uvec3)) was
-    ambiguous (found by a campaign, gen/glsl450/11:1592).  glsl450 only: es300 has no bit
-    functions, and glslangValidator does not implement GL_ARB_gpu_shader5's for #version 330."""
+    ambiguous (found by a campaign, gen/glsl450/11:1592).  glsl450: the target with GLSL's own
+    bit functions (glsl330 and es300 get fxc's helpers, tested below)."""
     text = VS_PS.format(body=BITS_450, sm="5_0")
     r = compile_source(text, "t.fx", "glsl450")
     assert r.ok, [d.message for d in r.diags]
     ps = r.passes[0].sources["ps"]
     assert "uvec3(findMSB(u))" in ps
+    assert VALIDATOR.check(ps, "ps")[0]
+
+
+@pytest.mark.parametrize("target", ["glsl330", "es300"])
+def test_bit_functions_without_glsl_4_built_ins(target):
+    """countbits / firstbithigh / firstbitlow / reversebits / frexp are GLSL 4.00 and ES 3.10
+    built-ins: for 330 and ES 3.00 fxc writes them out, and glslangValidator accepts the result
+    (the conformance suite checks their values on the GPU)."""
+    frexp = "float3 e; float3 f = frexp(uv.xyx * 10, e); "
+    text = VS_PS.format(body=frexp + BITS_450.replace("return ", "return f.x + e.y + "), sm="5_0")
+    r = compile_source(text, "t.fx", target)
+    assert r.ok, [d.message for d in r.diags]
+    ps = r.passes[0].sources["ps"]
+    assert "fxc_countbits" in ps and "GL_ARB_gpu_shader5" not in ps and "bitCount(" not in ps
     assert VALIDATOR.check(ps, "ps")[0]
 
 

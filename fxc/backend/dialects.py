@@ -15,7 +15,7 @@ class Dialect:
     uniform_block: bool = False     # uniforms live in one std140 block (Vulkan)
     explicit_bindings: bool = False # layout(set, binding) on samplers, locations on varyings
     # how to get a feature: None built in, an extension's name, or "" not available
-    gpu_shader5: str | None = None  # bitCount & co, frexp
+    bit_builtins: bool = False      # bitCount & co and frexp are built in (else fxc's own helpers)
     packing: str | None = None      # packHalf2x16 / unpackHalf2x16
     texture_gather: str | None = None
     texture_query_levels: bool = False
@@ -26,10 +26,10 @@ class Dialect:
 
 
 DIALECTS = {
-    "glsl330": Dialect("glsl330", "#version 330 core", gpu_shader5="GL_ARB_gpu_shader5",
+    "glsl330": Dialect("glsl330", "#version 330 core",
                        packing="GL_ARB_shading_language_packing", texture_gather="GL_ARB_texture_gather"),
-    "es300": Dialect("es300", "#version 300 es", es=True, gpu_shader5="", texture_gather=""),
-    "glsl450": Dialect("glsl450", "#version 450", doubles=True, scalar_swizzle=True, uniform_block=True,
+    "es300": Dialect("es300", "#version 300 es", es=True, texture_gather=""),
+    "glsl450": Dialect("glsl450", "#version 450", doubles=True, bit_builtins=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, texture_query_levels=True, derivative_control=True,
                        mix_select_any=True, vertex_id="gl_VertexIndex", instance_id="gl_InstanceIndex"),
 }

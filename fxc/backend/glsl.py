@@ -494,8 +494,10 @@ class Emitter:
                 return "(" + join.join(f"{h}(bvec{at.cols}({p[0]}[{k}]))" for k in range(at.rows)) + ")"
             bt = "bvec" + str(T.components(at))
             return f"{h}({bt}({a[0]}))"
-        if h == "frexp":
-            self.need(self.d.gpu_shader5, e, "frexp")
+        if h == "frexp" and not self.d.bit_builtins:  # GLSL 4.00 / ES 3.10: written out
+            if isinstance(args[0].type, T.Matrix):
+                self.helper("frexp_plain", self.type(T.Vector(T.kind_of(args[0].type), args[0].type.cols)))
+            return f"{self.helper('frexp_plain', t0)}({', '.join(a)})"
         if h == "noise":  # texture fill shaders only (tx_1_0): Perlin noise, helpers.py
             self.helper("perlin", "vec3")
             return f"{self.helper('noise', t0)}({a[0]})"
@@ -524,7 +526,8 @@ class Emitter:
                 return f"{self.type(e.type)}({a[0]})"
             return f"{fn}({a[0]})"
         if h in ("countbits", "firstbithigh", "firstbitlow", "reversebits"):
-            self.need_gpu_shader5(e)
+            if not self.d.bit_builtins:  # GLSL 4.00 / ES 3.10 built-ins, written out with shifts
+                return self.bits_plain(h, args[0].type, a[0], e)
             fn = {"countbits": "bitCount", "firstbithigh": "findMSB", "firstbitlow": "findLSB",
                   "reversebits": "bitfieldReverse"}[h]
             text = f"{fn}({a[0]})"
@@ -540,8 +543,20 @@ class Emitter:
             return f"packHalf2x16(vec2({a[0]}, 0.0))"
         raise Unsupported(f"'{h}' is not supported by the GLSL back end", e.span)
 
-    def need_gpu_shader5(self, e) -> None:
-        self.need(self.d.gpu_shader5, e, "bit operations")
+    def bits_plain(self, h: str, at: T.Type, arg: str, e) -> str:
+        """countbits & co on 32-bit unsigned values (helpers.py); signed arguments go in as
+        their bits, firstbithigh of a negative one as its complement (the first bit that differs
+        from the sign, as Direct3D and GLSL's findMSB define it), results back in HLSL's type."""
+        n = T.components(at)
+        ut = "uint" if n == 1 else f"uvec{n}"
+        signed = T.kind_of(at) not in T.UNSIGNED_KINDS
+        if h == "firstbithigh" and signed:
+            arg = f"{ut}({arg} ^ ({arg} >> 31))"
+        elif signed:
+            arg = f"{ut}({arg})"
+        self.helper("countbits", ut)  # the others call it: defined first
+        text = f"{self.helper(h, ut)}({arg})"
+        return text if self.type(e.type) == ut else f"{self.type(e.type)}({text})"
 
     def need(self, feature: str | None, e, what: str) -> None:
         """A dialect feature: built in (None), an extension to enable, or missing ("")."""

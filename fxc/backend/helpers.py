@@ -41,6 +41,10 @@ def _matrix_helper(name: str, t: str) -> tuple[str, str] | None:
         body = f"    {t} m;\n    ivec{rows} ie;\n" + "".join(
             f"    m[{k}] = frexp(x[{k}], ie);\n    e[{k}] = {col}(ie);\n" for k in each) + "    return m;"
         return "fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n{body}\n}}"
+    if name == "frexp_plain":  # column by column through the vector helper (requested first)
+        body = f"    {t} m;\n    {col} ek;\n" + "".join(
+            f"    m[{k}] = fxc_frexp(x[{k}], ek);\n    e[{k}] = ek;\n" for k in each) + "    return m;"
+        return "fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n{body}\n}}"
     if name == "sincos":
         body = "".join(f"    s[{k}] = sin(x[{k}]);\n    c[{k}] = cos(x[{k}]);\n" for k in each)
         return "fxc_sincos", f"void fxc_sincos({t} x, out {t} s, out {t} c)\n{{\n{body}}}"
@@ -70,6 +74,21 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
         "modf": lambda: ("fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n    return modf(x, ip);\n}}"),
         "frexp": lambda: ("fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n    {_ivec(t)} ie;\n"
                                f"    {t} m = frexp(x, ie);\n    e = {t}(ie);\n    return m;\n}}"),
+        # GLSL 4.00's frexp and bit functions for 330 / ES 3.00, on 32-bit values
+        "frexp_plain": lambda: ("fxc_frexp", _frexp_plain(t)),
+        "countbits": lambda: ("fxc_countbits", f"{t} fxc_countbits({t} v)\n{{\n"
+                              "    v = v - ((v >> 1u) & 0x55555555u);\n"
+                              "    v = (v & 0x33333333u) + ((v >> 2u) & 0x33333333u);\n"
+                              "    v = (v + (v >> 4u)) & 0x0F0F0F0Fu;\n    return (v * 0x01010101u) >> 24u;\n}"),
+        "reversebits": lambda: ("fxc_reversebits", f"{t} fxc_reversebits({t} v)\n{{\n" + "".join(
+            f"    v = ((v >> {k}u) & {m}u) | ((v & {m}u) << {k}u);\n"
+            for k, m in ((1, "0x55555555"), (2, "0x33333333"), (4, "0x0F0F0F0F"), (8, "0x00FF00FF")))
+            + "    return (v >> 16u) | (v << 16u);\n}"),
+        "firstbitlow": lambda: ("fxc_firstbitlow", f"{t} fxc_firstbitlow({t} v)\n{{\n"
+                                f"    {t} none = {t}({'v == 0u' if t == 'uint' else f'equal(v, {t}(0u))'}) * 0xFFFFFFFFu;\n"
+                                "    return fxc_countbits((v & (~v + 1u)) - 1u) | none;\n}"),
+        "firstbithigh": lambda: ("fxc_firstbithigh", f"{t} fxc_firstbithigh({t} v)\n{{\n" + "".join(
+            f"    v |= v >> {k}u;\n" for k in (1, 2, 4, 8, 16)) + "    return fxc_countbits(v) - 1u;\n}"),
         "lit": lambda: ("fxc_lit", "vec4 fxc_lit(float n_dot_l, float n_dot_h, float m)\n{\n"
                            "    float spec = (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : pow(n_dot_h, m);\n"
                            "    return vec4(1.0, max(n_dot_l, 0.0), spec, 1.0);\n}"),
@@ -87,6 +106,25 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
                          + ", ".join("x" for _ in range(_mat_components(t))) + ");\n}"),
     }
     return defs[name]()
+
+
+def _frexp_plain(t: str) -> str:
+    """frexp from log2 and exp2: the exponent made exact by one correction step, the mantissa
+    scaled in two halves so that neither factor leaves float's range; frexp(0) = (0, 0)."""
+    scalar = t == "float"
+    zero = "x == 0.0" if scalar else f"equal(x, {t}(0.0))"
+    big = "float(abs(m) >= 1.0)" if scalar else f"{t}(greaterThanEqual(abs(m), {t}(1.0)))"
+    small = "float(abs(m) < 0.5)" if scalar else f"{t}(lessThan(abs(m), {t}(0.5)))"
+    pick = "{0} ? 0.0 : {1}" if scalar else f"mix({{1}}, {t}(0.0), {{0}})"
+    return (f"{t} fxc_frexp({t} x, out {t} e)\n{{\n"
+            f"    {t} ex = floor(log2(abs(x))) + 1.0;\n"
+            f"    {t} h = floor(ex * 0.5);\n"
+            f"    {t} m = x * exp2(-h) * exp2(h - ex);\n"
+            f"    ex += {big} - {small};\n"
+            f"    h = floor(ex * 0.5);\n"
+            f"    m = x * exp2(-h) * exp2(h - ex);\n"
+            f"    e = {pick.format(zero, 'ex')};\n"
+            f"    return {pick.format(zero, 'm')};\n}}")
 
 
 # noise(x) of texture fill shaders: Ken Perlin's improved noise (2002) of x's first three

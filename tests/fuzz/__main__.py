@@ -67,8 +67,7 @@ def report(s: Summary, elapsed: float, jobs: int, out: str) -> str:
              f"glslang rejections: {s.verdicts.get('glsl-rejected', 0)}, "
              f"generated but not clean: {s.verdicts.get('not-clean', 0)}, "
              f"bad diagnostics: {s.verdicts.get('bad-diagnostic', 0)})",
-             f"shaders:      {s.shaders} checked by glslangValidator ({s.validated} runs, the rest cached; "
-             f"{s.glslang_limits} beyond glslang's GL_ARB_gpu_shader5 support)"]
+             f"shaders:      {s.shaders} checked by glslangValidator ({s.validated} runs, the rest cached)"]
     if s.slowest is not None:
         lines.append(f"slowest:      {s.slowest.id}: {s.slowest.cpu:.3f} s CPU ({s.slowest.wall:.3f} s wall), "
                      f"{s.slowest.size} bytes")

@@ -232,11 +232,6 @@ class Sampler:
     dx10: bool
 
 
-# What fxc documents as unsupported for a target ("needs ..., which es300 does not have"), and,
-# for glsl330, the GL_ARB_gpu_shader5 integer functions glslangValidator does not implement for
-# `#version 330` (the conformance suite runs those on the GL driver instead)
-_AVOID = {"es300": {"frexp", "countbits", "firstbithigh", "firstbitlow", "reversebits"},
-          "glsl330": {"frexp", "countbits", "firstbithigh", "firstbitlow", "reversebits"}}
 _SCALAR_ONLY = {"f16tof32", "f32tof16"}   # "vector 'f16tof32' is not supported by the GLSL back end"
 
 _FLOAT_LITERALS = ["0.5", "1.0", "2.0", "0.25", "3.0", "-1.5", "1e-3", "0.0", "10.0f", ".5", "4.", "0.125",
@@ -546,9 +541,8 @@ class Generator:
         return f"mul({self.expr(t, d)}, {self.expr(t, d)})"
 
     def e_intrinsic(self, t, d):
-        avoid = _AVOID.get(self.target, ())
         options = [i for i in _by_return().get(t, ()) if i.min_sm <= self.sm and (not i.ps_only or self.stage == "ps")
-                   and i.name not in avoid and not (i.name in _SCALAR_ONLY and not isinstance(i.ret, T.Scalar))]
+                   and not (i.name in _SCALAR_ONLY and not isinstance(i.ret, T.Scalar))]
         if not options:
             return None
         intr = self.ch.pick(options)

@@ -58,7 +58,6 @@ class Outcome:
     detail: str = ""
     shaders: int = 0
     validated: int = 0          # glslang runs (the cache answered the others)
-    glslang_limits: int = 0
 
     @property
     def failed(self) -> bool:
@@ -86,18 +85,6 @@ def deadline(seconds: float):
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
-
-
-_GPU_SHADER5 = re.compile(r"\b(bitCount|findLSB|findMSB|bitfieldReverse|bitfieldExtract|bitfieldInsert|"
-                          r"frexp|ldexp|uaddCarry|usubBorrow|umulExtended|imulExtended|fma)\b")
-
-
-def glslang_limit(source: str, log: str) -> bool:
-    """Whether glslang rejected a shader for want of GL_ARB_gpu_shader5 support (its own gap)."""
-    if "extension is only partially supported: GL_ARB_gpu_shader5" not in log:
-        return False
-    errors = [line for line in log.splitlines() if line.startswith("ERROR:") and "compilation" not in line]
-    return bool(errors) and all(_GPU_SHADER5.search(line) for line in errors[:1])
 
 
 class Validator:
@@ -176,7 +163,7 @@ def judge(inp: Input, validator: Validator | None, hang_seconds: float = HANG_SE
     if inp.expect_clean and not result.ok:
         errors = [d for d in result.diags if d.severity.value == "error"]
         return Outcome(inp.id, "not-clean", cpu, wall, size, render_all(errors[:5]))
-    shaders = validated = limits = 0
+    shaders = validated = 0
     if result.ok and validator is not None:
         for cp in result.passes:
             for stage, source in cp.sources.items():
@@ -185,17 +172,14 @@ def judge(inp: Input, validator: Validator | None, hang_seconds: float = HANG_SE
                 validated += ran
                 if ok:
                     continue
-                if inp.target == "glsl330" and glslang_limit(source, log):
-                    limits += 1
-                    continue
                 detail = f"glslangValidator rejects the {stage} shader of pass '{cp.technique}.{cp.name}':\n" \
                          f"{log.strip()}\n---- the shader\n{source}"
-                return Outcome(inp.id, "glsl-rejected", cpu, wall, size, detail, shaders, validated, limits)
+                return Outcome(inp.id, "glsl-rejected", cpu, wall, size, detail, shaders, validated)
     if size <= SLOW_SIZE and cpu > SLOW_SECONDS:
         return Outcome(inp.id, "slow", cpu, wall, size, f"{cpu:.2f} s of CPU for {size} bytes",
-                       shaders, validated, limits)
+                       shaders, validated)
     verdict = "ok" if result.ok else "errors"
-    return Outcome(inp.id, verdict, cpu, wall, size, "", shaders, validated, limits)
+    return Outcome(inp.id, verdict, cpu, wall, size, "", shaders, validated)
 
 
 # --------------------------------------------------------------------------- shrinking
@@ -232,7 +216,6 @@ class Summary:
     kinds: dict[str, int] = field(default_factory=dict)
     shaders: int = 0
     validated: int = 0
-    glslang_limits: int = 0
     cpu: float = 0.0
     slowest: Outcome | None = None
     slowest_small: Outcome | None = None    # the slowest of at most SLOW_SIZE bytes
@@ -244,7 +227,6 @@ class Summary:
         self.kinds[kind] = self.kinds.get(kind, 0) + 1
         self.shaders += o.shaders
         self.validated += o.validated
-        self.glslang_limits += o.glslang_limits
         self.cpu += o.cpu
         if self.slowest is None or o.cpu > self.slowest.cpu:
             self.slowest = o

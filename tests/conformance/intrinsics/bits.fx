@@ -37,27 +37,27 @@ float4 AsfloatInt() : SV_Target { int i = -1082130432; return float4(asfloat(i *
 technique AsfloatInt < float4 Expected = {-1, 0, 0.5, 0}; > { pass { PS5(AsfloatInt); } }
 
 float4 Countbits() : SV_Target { return countbits(Counted); }
-technique Countbits < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+technique Countbits <
     float4 Expected = {0, 32, 4, 2}; > { pass { PS5(Countbits); } }
 
 float4 FirstbithighUnsigned() : SV_Target { return (int4)firstbithigh(High); }
-technique FirstbithighUnsigned < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+technique FirstbithighUnsigned <
     float4 Expected = {16, 0, -1, 31}; > { pass { PS5(FirstbithighUnsigned); } }
 
 float4 FirstbithighSigned() : SV_Target { return firstbithigh(Signed); }
-technique FirstbithighSigned < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+technique FirstbithighSigned <
     float4 Expected = {-1, 0, 2, 2}; > { pass { PS5(FirstbithighSigned); } }
 
 float4 Firstbitlow() : SV_Target { return (int4)firstbitlow(Low); }
-technique Firstbitlow < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+technique Firstbitlow <
     float4 Expected = {16, -1, 31, 2}; > { pass { PS5(Firstbitlow); } }
 
 float4 FirstbitlowSigned() : SV_Target { return firstbitlow(Signed); }
-technique FirstbitlowSigned < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+technique FirstbitlowSigned <
     float4 Expected = {0, 1, 3, 0}; > { pass { PS5(FirstbitlowSigned); } }
 
 float4 Reversebits() : SV_Target { uint4 r = reversebits(Reverse); return float4(r.x >> 16, r.y >> 16, r.z >> 16, r.z & 0xFFFF); }
-technique Reversebits < string XFail_es300 = "GLSL ES 3.00 has no bitCount / findMSB / findLSB / bitfieldReverse: fxc reports the intrinsic unsupported for es300";
+technique Reversebits <
     float4 Expected = {32768, 61440, 7786, 11336}; > { pass { PS5(Reversebits); } }
 
 float4 F32tof16() : SV_Target { return f32tof16(Halves); }

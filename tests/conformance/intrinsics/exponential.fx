@@ -76,15 +76,15 @@ float4 Ldexp() : COLOR { return ldexp(float4(1.5, -3, 0.75, 5), float4(2, -1, 10
 technique Ldexp < float4 Expected = {6, -1.5, 768, 5}; > { pass { PS3(Ldexp); } }
 
 float4 FrexpMantissa() : COLOR { float4 e; return frexp(float4(8, 0.3, -5, 1) * L.w, e); }
-technique FrexpMantissa < string XFail_es300 = "fxc emits GLSL frexp, which GLSL ES 3.00 does not have (ES 3.10)";
+technique FrexpMantissa <
     float4 Expected = {0.5, 0.6, -0.625, 0.5}; > { pass { PS3(FrexpMantissa); } }
 
 float4 FrexpExponent() : COLOR { float4 e; frexp(float4(8, 0.3, -5, 1) * L.w, e); return e; }
-technique FrexpExponent < string XFail_es300 = "fxc emits GLSL frexp, which GLSL ES 3.00 does not have (ES 3.10)";
+technique FrexpExponent <
     float4 Expected = {4, -1, 3, 1}; > { pass { PS3(FrexpExponent); } }
 
 float4 FrexpOfZero() : COLOR { float e; float m = frexp(Zero, e); return float4(m, e, 0, 1); }
-technique FrexpOfZero < string XFail_es300 = "fxc emits GLSL frexp, which GLSL ES 3.00 does not have (ES 3.10)";
+technique FrexpOfZero <
     float4 Expected = {0, 0, 0, 1}; > { pass { PS3(FrexpOfZero); } }
 
 float4 ExpLogInverse() : COLOR { return log(exp(H)) + log2(exp2(H)); }
