@@ -151,3 +151,10 @@ def test_alpha_test_state_becomes_a_discard():
     px = render_quad(cp.sources["vs"], cp.sources["ps"], (4, 1), None, ("a_POSITION0", "a_TEXCOORD0"))
     assert np.allclose(px[0, :2], 0.0)                      # discarded: the cleared value stays
     assert np.allclose(px[0, 2:], [1.0, 1.0, 1.0, 0.75])
+
+
+def test_casting_a_struct_to_a_vector_takes_its_leading_components_in_order():
+    # found by the fuzzer (mut/3001/1701): `(float4)s` was emitted as vec4(s), which GLSL refuses
+    decls = "struct S { int2 a; float2x2 m; bool b; };"
+    got = value("S s = { int2(1, -2), float2x2(3, 4, 5, 6), true }; return (float4)s + (float)s;", decls)
+    assert np.allclose(got, [1 + 1, -2 + 1, 3 + 1, 4 + 1])

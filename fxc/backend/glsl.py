@@ -343,6 +343,11 @@ class Emitter:
                               operand.span if operand is not None else None)
         if isinstance(src, (T.Texture, T.Sampler)) or isinstance(dst, (T.Texture, T.Sampler)):
             return text
+        if isinstance(src, (T.Struct, T.Array)):  # (float4)s: s's leading components, in order
+            comps = self.flat_components(text, src)[:T.components(dst)]
+            kind = T.Scalar(T.kind_of(dst))
+            parts = [self.convert_text(c, ct, kind) for c, ct in comps]
+            return parts[0] if isinstance(dst, T.Scalar) else f"{self.type(dst)}({', '.join(parts)})"
         ss = T.shape_of(src)
         if T.is_scalarish(src):
             if isinstance(src, T.Matrix) and T.components(src) == 1 and ss:
@@ -359,6 +364,18 @@ class Emitter:
                 return part if src.kind == dst.kind else f"{self.type(dst)}({part})"
             return text if src.kind == dst.kind else f"{self.type(dst)}({arg})"
         return f"{self.type(dst)}({arg})"
+
+    def flat_components(self, text: str, t: T.Type) -> list[tuple[str, T.Type]]:
+        """Every scalar of an aggregate value as (GLSL text, scalar type), in HLSL's order."""
+        if isinstance(t, T.Struct):
+            return [c for f in t.fields for c in self.flat_components(f"{text}.{glsl_name(f.name)}", f.type)]
+        if isinstance(t, T.Array):
+            return [c for i in range(t.size or 0) for c in self.flat_components(f"{text}[{i}]", t.element)]
+        if isinstance(t, T.Vector):
+            return [(f"{text}.{SWIZZLE[i]}" if t.size > 1 else text, T.Scalar(t.kind)) for i in range(t.size)]
+        if isinstance(t, T.Matrix):
+            return [(f"{text}[{r}][{c}]", T.Scalar(t.kind)) for r in range(t.rows) for c in range(t.cols)]
+        return [(text, t)]
 
     def splat_aggregate(self, text: str, src: T.Type, dst: T.Type) -> str:
         def build(t: T.Type) -> str:
