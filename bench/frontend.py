@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import statistics
 import subprocess
 import sys
 import time
@@ -17,24 +16,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from common import median_time, source_lines  # noqa: E402  (bench/common.py, beside this script)
 from fxc.diagnostics import Diagnostics  # noqa: E402
 from fxc.pipeline import parse_file  # noqa: E402
 from fxc.preprocess import preprocess  # noqa: E402
 from fxc.source import SourceManager  # noqa: E402
 from fxc.syntax.parser import parse_tokens  # noqa: E402
-
-
-def median_time(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
-
-
-def source_lines(result) -> int:
-    return sum(len(f.line_starts) for f in result.sources.files)
 
 
 def warm(repeat: int) -> None:
@@ -45,7 +32,7 @@ def warm(repeat: int) -> None:
     totals = []
     for path in sorted((ROOT / "effects").glob("*.fx")):
         result = parse_file(str(path))
-        lines = source_lines(result)
+        lines = source_lines(result.sources)
 
         def pp_only():
             sm = SourceManager()

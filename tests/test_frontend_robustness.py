@@ -28,13 +28,16 @@ import pytest
 import test_syntax_accept
 import test_syntax_reject
 from fxc import cli
-from fxc.diagnostics import Diagnostics, render_all, to_json
+from fxc.diagnostics import Diagnostics, render_all
 from fxc.pipeline import FrontEndResult, Options, parse_file, parse_source
 from fxc.preprocess import preprocess
 from fxc.source import SourceManager, decode
 from fxc.syntax import ast as A
 from fxc.syntax.parser import MAX_DEPTH
 from fxc.syntax.printer import print_expr, print_unit
+from fuzz.harness import diagnostic_problem, shrink
+from fuzz.mutate import (delete_tokens, duplicate_tokens, flip_bytes, insert_garbage, insert_item, swap_tokens,
+                         truncate)
 
 ROOT = Path(__file__).resolve().parents[1]
 EFFECTS_DIR = ROOT / "effects"
@@ -61,30 +64,9 @@ def checked_run(run: Callable[[], FrontEndResult]) -> tuple[FrontEndResult | Non
 
 
 def _problem(r: FrontEndResult) -> str | None:
-    files = set(map(id, r.sources.files))
-    for d in r.diags:
-        spans = [("diagnostic", d.span)] + [("note", n.span) for n in d.notes]
-        for what, span in spans:
-            if span is None:
-                if what == "diagnostic" and d.code != "too-many-errors":
-                    return f"{what} without a location: {d}"
-                continue
-            f = span.file
-            if id(f) not in files:
-                return f"{what} in a file of another run: {d}"
-            if not 0 <= span.start <= span.end <= len(f.text):
-                return f"{what} span [{span.start}, {span.end}) outside {f.name} ({len(f.text)} chars): {d}"
-            line, col = f.physical_line_col(span.start)
-            if not (1 <= line <= len(f.line_starts) and col >= 1):
-                return f"{what} at physical {line}:{col}: {d}"
-            _, line, col = span.location()
-            if line < 1 or col < 1:
-                return f"{what} reported at {line}:{col}: {d}"
-    try:
-        render_all(r.diags)
-        to_json(r.diags)
-    except Exception:
-        return "rendering raised:\n" + "".join(traceback.format_exc(limit=-6))
+    problem = diagnostic_problem(r)
+    if problem is not None:
+        return problem
     if not r.diags.has_errors and r.unit is None:
         return "no unit and no error"
     if not r.ok:
@@ -120,105 +102,8 @@ def assert_ok(text: str, runner: Callable[[str], FrontEndResult] | None = None) 
 
 # --------------------------------------------------------------------------- mutations
 
-_TOKEN = re.compile(
-    r"""//[^\n]*|/\*.*?\*/|"(?:[^"\\\n]|\\.)*"|[A-Za-z_]\w*|\.?\d[\w.]*|\s+"""
-    r"""|>>=|<<=|\.\.\.|##|&&|\|\||\+\+|--|->|[-+*/%&|^=<>!]=|.""", re.S)
-
-_PUNCT = ["{", "}", "(", ")", "[", "]", ";", ",", "<", ">", "=", "+", "-", "*", "/", "%", "?", ":",
-          ".", "!", "~", "&", "|", "^", "#", "##", "\\", '"', "'", "/*", "*/", "//", "<<", ">>",
-          "...", "->", "::", "++", "--", "+=", "\n", "\r", "\r\n", "\t", "\0", "\ufeff", "@", "$",
-          "`", "\\\n", "\xe9"]
-_WORDS = ["if", "else", "for", "while", "do", "switch", "case", "default", "return", "break",
-          "continue", "discard", "struct", "typedef", "technique", "technique10", "pass", "compile",
-          "vs_3_0", "ps_2_0", "sampler_state", "asm", "register", "packoffset", "cbuffer", "static",
-          "const", "uniform", "in", "out", "inout", "void", "float", "float4", "float4x4",
-          "Texture2D", "sampler2D", "string", "true", "false", "vector", "matrix", "0", "1.0f",
-          "0x1F", "1e", "3x", "1.2.3", '"s"', "'c'", "__LINE__", "__FILE__", "defined",
-          "__VA_ARGS__", "linear", "point", "x", "S", "main", "99999999999999999999999"]
-_DIRECTIVES = ["#define X", "#define X X", "#define F(x) #x", "#define G(a, b) a ## b",
-               "#define H(...) __VA_ARGS__", "#define", "#undef X", "#if 1", "#if 0", "#ifdef X",
-               "#ifndef X", "#elif 1", "#else", "#endif", '#include "include/common.fxh"',
-               '#include "mutant.fx"', "#include <missing.fxh>", "#include", "#line 10",
-               '#line 7 "other.fx"', "#line 0", "#pragma once", "#pragma pack_matrix(row_major)",
-               "#pragma warning(disable: 3206)", '#pragma message("hi")', "#error boom",
-               "#warning hmm", "#", "#if defined(", "#if 1/0", "#if (", "#elif", "#bogus"]
-
-
-def _tokens(text: str) -> list[str]:
-    return _TOKEN.findall(text)
-
-
-def _solid(toks: list[str]) -> list[int]:
-    return [k for k, t in enumerate(toks) if not t.isspace()] or [0]
-
-
-def flip_bytes(rng: random.Random, text: str) -> str:
-    data = bytearray(text.encode("utf-8") or b" ")
-    for _ in range(rng.randint(1, 4)):
-        k = rng.randrange(len(data))
-        how = rng.random()
-        if how < 0.4:
-            data[k] ^= 1 << rng.randrange(8)
-        elif how < 0.7:
-            data[k] = rng.randrange(256)
-        else:
-            data[k] = rng.choice(b"\0\r\n\\\"'#{}()<>;/*\xff\xef\xbb\xbf\xe9\x80")
-    return decode(bytes(data))
-
-
-def delete_tokens(rng: random.Random, text: str) -> str:
-    toks = _tokens(text)
-    k = rng.choice(_solid(toks))
-    del toks[k:k + rng.randint(1, 3)]
-    return "".join(toks)
-
-
-def duplicate_tokens(rng: random.Random, text: str) -> str:
-    toks = _tokens(text)
-    k = rng.choice(_solid(toks))
-    run = toks[k:k + rng.randint(1, 8)]
-    toks[k:k] = run * rng.randint(1, 3)
-    return "".join(toks)
-
-
-def swap_tokens(rng: random.Random, text: str) -> str:
-    toks = _tokens(text)
-    solid = _solid(toks)
-    i = rng.randrange(len(solid))
-    j = min(i + 1, len(solid) - 1) if rng.random() < 0.5 else rng.randrange(len(solid))
-    a, b = solid[i], solid[j]
-    if a < len(toks) and b < len(toks):
-        toks[a], toks[b] = toks[b], toks[a]
-    return "".join(toks)
-
-
-def insert_item(rng: random.Random, text: str) -> str:
-    toks = _tokens(text)
-    k = rng.randrange(len(toks) + 1)
-    how = rng.random()
-    if how < 0.45:
-        item = rng.choice(_PUNCT)
-    elif how < 0.8:
-        item = " " + rng.choice(_WORDS) + " "
-    else:
-        item = "\n" + rng.choice(_DIRECTIVES) + "\n"
-    toks.insert(k, item)
-    return "".join(toks)
-
-
-def truncate(rng: random.Random, text: str) -> str:
-    return text[:rng.randrange(len(text) + 1)]
-
-
-def insert_garbage(rng: random.Random, text: str) -> str:
-    """A run of random bytes (often hundreds of errors) somewhere in the text."""
-    k = rng.randrange(len(text) + 1)
-    junk = decode(bytes(rng.randrange(256) for _ in range(rng.choice((8, 64, 600)))))
-    return text[:k] + junk + text[k:]
-
-
-MUTATIONS = [flip_bytes, delete_tokens, duplicate_tokens, swap_tokens, insert_item, truncate,
-             insert_garbage]
+# the fuzz package's mutations (tests/fuzz/mutate.py) that need no second input
+MUTATIONS = [flip_bytes, delete_tokens, duplicate_tokens, swap_tokens, insert_item, truncate, insert_garbage]
 
 
 def mutants(seed_text: str, count: int, seed: str) -> list[str]:
@@ -232,28 +117,9 @@ def mutants(seed_text: str, count: int, seed: str) -> list[str]:
     while len(out) < count:
         text = seed_text
         for _ in range(1 if rng.random() < 0.7 else rng.randint(2, 4)):
-            text = rng.choice(MUTATIONS)(rng, text)
+            text = rng.choice(MUTATIONS)(rng, text, text)
         out.append(text)
     return out
-
-
-def shrink(text: str, fails: Callable[[str], bool], budget: int = 400) -> str:
-    """A smaller input that still fails (greedy removal of lines, then of tokens)."""
-    for split in (lambda t: t.splitlines(keepends=True), _tokens):
-        parts = split(text)
-        chunk = max(1, len(parts) // 2)
-        while chunk >= 1 and budget > 0:
-            k = 0
-            while k < len(parts) and budget > 0:
-                trial = parts[:k] + parts[k + chunk:]
-                budget -= 1
-                if fails("".join(trial)):
-                    parts = trial
-                else:
-                    k += chunk
-            chunk //= 2
-        text = "".join(parts)
-    return text
 
 
 def fuzz(texts: list[str], runner: Callable[[str], FrontEndResult]) -> None:

@@ -420,3 +420,74 @@ def test_identical_passes_of_two_techniques_are_told_apart(tmp_path):
         assert list(runner.pass_times) == [("B", "P")]
     finally:
         runner.release()
+
+
+def test_resizing_remakes_ratio_targets_and_releases_what_it_replaced(tmp_path):
+    from fxc.runtime import glraw
+
+    body = """
+texture Half : RENDERCOLORTARGET < float2 ViewportRatio = {0.5, 0.5}; >;
+float4 White(Q i) : COLOR { return 1; }
+technique T < string Script = "RenderColorTarget0=Half; Clear=Color; Pass=P;"; > { PASS }
+""".replace("PASS", pass_("P", "White()"))
+    runner = EffectRunner(effect(tmp_path, body), size=(16, 16), mesh="quad")
+    try:
+        runner.render()
+        census = glraw.object_census()
+        for size in ((8, 12), (16, 16)):
+            runner.resize(size)
+            frame = runner.render()
+            assert frame.image.shape == (size[1], size[0], 4)
+            assert runner.allocations()["targets"]["targets"]["Half"]["size"] == [size[0] // 2, size[1] // 2]
+        # the pool keeps the 8x12 back buffers for the next runner; nothing else was added
+        assert glraw.object_census()["Framebuffer"] == census["Framebuffer"]
+        assert glraw.object_census()["Texture"] == census["Texture"] + 2
+    finally:
+        runner.release()
+
+
+def test_the_host_sets_quad_tex_offset_to_zero_unless_the_caller_sets_it(tmp_path):
+    # FX Composer's Quad.fxh adds QuadTexOffset / size to the UVs for D3D9's pixel centres; GL
+    # samples at pixel centres already, so the host gives the parameter 0
+    body = """
+float QuadTexOffset = 0.5;
+float2 Size : VIEWPORTPIXELSIZE;
+float4 UV(Q i) : COLOR { return float4(i.uv + QuadTexOffset / Size, 0, 1); }
+technique T { PASS }
+""".replace("PASS", pass_("P", "UV()"))
+    path = effect(tmp_path, body)
+    frame, _, _ = run(path, size=(4, 4))
+    assert np.allclose(frame.image[0, 0, :2] / 255, [0.125, 0.125], atol=1 / 255)
+    frame, _, _ = run(path, size=(4, 4), params={"QuadTexOffset": 0.5})
+    assert np.allclose(frame.image[0, 0, :2] / 255, [0.25, 0.25], atol=1 / 255)
+
+
+@pytest.mark.parametrize("script,params,picked", [
+    ("Technique=Red;", None, "Red"),
+    ("Technique=Missing?Green:Red;", None, "Green"),        # not a parameter: the first that exists
+    ("Technique=UseRed?Red:Green;", None, "Green"),          # a bool parameter: false picks the second
+    ("Technique=UseRed?Red:Green;", {"UseRed": True}, "Red"),
+])
+def test_the_global_script_picks_the_technique(tmp_path, script, params, picked):
+    body = f"""
+bool UseRed = false;
+float Script : STANDARDSGLOBAL < string Script = "{script}"; > = 0.8;
+float4 Red(Q i) : COLOR {{ return float4(1, 0, 0, 1); }}
+float4 Green(Q i) : COLOR {{ return float4(0, 1, 0, 1); }}
+technique Green {{ {pass_("P", "Green()")} }}
+technique Red {{ {pass_("P", "Red()")} }}
+"""
+    frame, _, _ = run(effect(tmp_path, body), params=params)
+    assert tuple(frame.image[2, 2, :3]) == ((255, 0, 0) if picked == "Red" else (0, 255, 0))
+
+
+@pytest.mark.parametrize("script_class,kept", [("object", False), ("scene", True)])
+def test_scene_effects_keep_the_back_buffer_and_object_effects_get_it_cleared(tmp_path, script_class, kept):
+    body = f"""
+float Script : STANDARDSGLOBAL < string ScriptClass = "{script_class}"; > = 0.8;
+float4 Add(Q i) : COLOR {{ return float4(0.25, 0, 0, 0); }}
+technique T {{ {pass_("P", "Add()", states="ZEnable = false; AlphaBlendEnable = true; SrcBlend = One; DestBlend = One;")} }}
+"""
+    frame, _, _ = run(effect(tmp_path, body), frames=3)
+    red = frame.image[2, 2, 0] / 255
+    assert np.isclose(red, min(1.0, 0.2 + (0.75 if kept else 0.25)), atol=1.5 / 255)

@@ -6,6 +6,8 @@ When no backend works the error names what is missing, instead of a loader's tra
 
 from __future__ import annotations
 
+import functools
+
 BACKENDS = ("egl", "x11", "default")
 
 
@@ -31,9 +33,10 @@ def create_context(backend: str = "egl", require: int = 330):
                            f"with the '{backend}' backend: {text}; {hint}") from None
 
 
+@functools.cache
 def gl():
     """PyOpenGL's GL module, for what moderngl does not cover (sampler parameters, mip levels,
-    SPIR-V programs); it acts on the current context."""
+    SPIR-V programs); it acts on the current context.  Set up once: every draw calls it."""
     import os
 
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")

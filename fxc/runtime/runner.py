@@ -162,11 +162,11 @@ class EffectRunner:
                scene: Scene | None = None, read: bool = True) -> Frame:
         """One frame; `read=False` skips reading the back buffer (timing runs), image is None."""
         start = _time.perf_counter()
-        tech = self.pick_technique(technique)
         try:
             self._frame_params = check_params(self.effect, params or {}, self.warn)
         except ParameterError as e:
             raise RenderError(f"{self.path}: {e}") from None
+        tech = self.pick_technique(technique)  # after the parameters: `Technique=Sel?A:B` reads Sel
         self._scene = scene or Scene()
         self._scene.time = time
         self._scene.frame = self.frame_index
@@ -174,8 +174,9 @@ class EffectRunner:
             self.targets.ensure(self.size)
         except TargetError as e:
             raise RenderError(f"{self.path}: {e}") from None
-        if self.targets.fresh:
-            self.fbos = {k: v for k, v in self.fbos.items() if not self._stale(k)}
+        if self.targets.fresh:  # re-made for a new size: framebuffers of the old ones go too
+            for key in [k for k in self.fbos if self._stale(k)]:
+                self.fbos.pop(key).release()
             for name in sorted(self.targets.fresh):
                 self._clear_surface(self.targets.get(name))
             self.targets.fresh.clear()
@@ -200,6 +201,22 @@ class EffectRunner:
                 data = (np.clip(np.nan_to_num(hdr), 0.0, 1.0) * 255 + 0.5).astype("u1")
         self.frame_index += 1
         return Frame(data, list(self.warnings), (_time.perf_counter() - start) * 1000, hdr)
+
+    def resize(self, size) -> None:
+        """A new viewport size, as when FX Composer's window is resized: the back buffers come
+        from the pool at the new size and the effect's targets are re-made (contents lost) at the
+        next frame; framebuffers of the old surfaces are released then."""
+        size = (int(size[0]), int(size[1]))
+        if size == self.size:
+            return
+        self.size = size
+        for old in (self.back, self.back_depth):
+            self.pool.give_back(old)
+        self.back = self.pool.acquire(size, self.back.format, "back buffer")
+        self.back_depth = self.pool.acquire(size, self.back_depth.format, "back buffer depth")
+        for key in [k for k in self.fbos if self._stale(k)]:
+            self.fbos.pop(key).release()
+        self.frame_index = 0   # cleared like a first frame; the reset pulse fires: contents are lost
 
     def allocations(self) -> dict:
         """What this runner holds on the GPU: the effect's targets, the pool, framebuffers."""
@@ -375,8 +392,8 @@ class EffectRunner:
             self.fbos[key] = fbo
         return fbo
 
-    def _use_bound(self):
-        colors, depth = self._bound()
+    def _use_bound(self, bound=None):
+        colors, depth = bound or self._bound()
         fbo = self._framebuffer(tuple(id(s) for s in colors), id(depth) if depth is not None else None)
         fbo.viewport = (0, 0, *colors[0].size)
         fbo.use()
@@ -481,10 +498,10 @@ class EffectRunner:
             state = S.resolve(S.bind_refs(info["states"], values), objects, d3d10,
                               lambda m: self.warn(f"technique '{tech.name}', pass '{p.name}': {m}"))
             compiled.state_cache[cache_key] = state
-        colors, depth = self._bound()
-        fmt = depth.format if depth is not None else DEFAULT_DEPTH
+        bound = self._bound()
+        fmt = bound[1].format if bound[1] is not None else DEFAULT_DEPTH
         bias_unit = self._bias_unit(fmt)  # measured before binding: the probe draws elsewhere
-        fbo, colors, depth = self._use_bound()
+        fbo, colors, depth = self._use_bound(bound)
         keep = tuple(i for i, s in enumerate(colors) if s.format.keep_alpha)
         S.apply(self.ctx, state, len(colors), self._scissor(colors[0].size), keep, bias_unit, fmt.bias_step)
         self._upload(prog, info)

@@ -13,7 +13,7 @@ states are GL_FRONT's (reference/STATES.md §3.5).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from ..semantic.states import defaults
 from . import glraw
@@ -87,7 +87,6 @@ class GLState:
     depth_bias_steps: int = 0      # D3D10 DepthBias, in the depth format's steps
     depth_clamp: bool = False
     point_size: float = 1.0
-    warnings: list = field(default_factory=list)
 
 
 def _d3dcolor(v) -> tuple:
@@ -112,8 +111,7 @@ def _unfold(states: list[dict], objects: dict[str, list[dict]], shadow: dict, pe
         name, value = s["name"], s["value"]
         if name in ("BlendState", "DepthStencilState", "RasterizerState"):
             ref, extra = (value[0], value[1:]) if isinstance(value, list) else (value, [])
-            group = {"BlendState": "BlendState", "DepthStencilState": "DepthStencilState",
-                     "RasterizerState": "RasterizerState"}[name]
+            group = name  # the state's name is its object group's
             fields = dict(defaults(group))
             obj = ref.get("ref") if isinstance(ref, dict) else None
             for f in objects.get(obj, []) if obj else []:

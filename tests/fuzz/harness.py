@@ -125,6 +125,9 @@ def diagnostic_problem(result) -> str | None:
                 return f"{what} in a file of another run: {d.message}"
             if not 0 <= span.start <= span.end <= len(f.text):
                 return f"{what} span [{span.start}, {span.end}) outside {f.name} ({len(f.text)} chars): {d.message}"
+            line, col = f.physical_line_col(span.start)
+            if not (1 <= line <= len(f.line_starts) and col >= 1):
+                return f"{what} at physical {line}:{col}: {d.message}"
             _, line, col = span.location()
             if line < 1 or col < 1:
                 return f"{what} reported at {line}:{col}: {d.message}"
