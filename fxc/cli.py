@@ -327,16 +327,9 @@ def _info(doc: dict) -> dict:
     return {"effect": doc["effect"], "techniques": techniques, "parameters": params, "textures": textures}
 
 
-def _short(v) -> str:
-    """Values as written in effects: floats at single precision, lists as {a, b}."""
-    if isinstance(v, float):
-        return f"{v:.7g}"
-    if isinstance(v, list):
-        return "{" + ", ".join(_short(x) for x in v) + "}"
-    return repr(v) if isinstance(v, str) else str(v)
-
-
 def _info_text(info: dict) -> str:
+    from .backend.reflect import value_text
+
     out = [f"{info['effect']}", "", "techniques:"]
     for t in info["techniques"]:
         out.append(f"  {t['name']}" + (f"    Script: {t['script']}" if t["script"] else ""))
@@ -348,13 +341,13 @@ def _info_text(info: dict) -> str:
     out += ["", "parameters:"]
     for p in info["parameters"]:
         sem = f" : {p['semantic']}" if p["semantic"] else ""
-        ui = "  " + ", ".join(f"{k}={_short(v)}" for k, v in p["ui"].items()) if p["ui"] else ""
-        value = f" = {_short(p['default'])}" if p["default"] is not None else ""
+        ui = "  " + ", ".join(f"{k}={value_text(v)}" for k, v in p["ui"].items()) if p["ui"] else ""
+        value = f" = {value_text(p['default'])}" if p["default"] is not None else ""
         out.append(f"  {p['type']} {p['name']}{sem}{value}{ui}")
     out += ["", "textures:"]
     for p in info["textures"]:
         sem = f" : {p['semantic']}" if p["semantic"] else ""
-        extra = ", ".join(f"{k}={_short(v)}" for k, v in p["texture"].items())
+        extra = ", ".join(f"{k}={value_text(v)}" for k, v in p["texture"].items())
         out.append(f"  {p['type']} {p['name']}{sem}  {extra}".rstrip())
     return "\n".join(out) + "\n"
 

@@ -9,11 +9,11 @@ diagnostics instead of a picture; one broken effect never stops the gallery.
 from __future__ import annotations
 
 import html
-import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .backend.reflect import value_text
 from .paths import safe_file_name
 
 THUMB = 160            # contact-sheet cell, pixels
@@ -138,14 +138,6 @@ def contact_sheet(pages: list[EffectPage], out_dir: str, columns: int = 8) -> Pa
     return path
 
 
-def _value(v) -> str:
-    if isinstance(v, float):
-        return f"{v:.7g}"
-    if isinstance(v, list):
-        return "{" + ", ".join(_value(x) for x in v) + "}"
-    return json.dumps(v) if isinstance(v, str) else str(v)
-
-
 _CSS = """
 body { font: 14px/1.4 system-ui, sans-serif; margin: 2em; background: #18181c; color: #ddd; }
 a { color: #9cf; } h2 { margin-top: 2.5em; border-bottom: 1px solid #444; }
@@ -196,8 +188,8 @@ def write_index(pages: list[EffectPage], out_dir: str, elapsed_s: float) -> Path
         parts.append("</div><table><tr><th>parameter</th><th>type</th><th>semantic</th><th>value</th>"
                      "<th>annotations</th></tr>")
         for prm in p.parameters:
-            annos = ", ".join(f"{k} = {_value(v)}" for k, v in prm["annotations"].items())
-            value = "" if prm["default"] is None else _value(prm["default"])
+            annos = ", ".join(f"{k} = {value_text(v)}" for k, v in prm["annotations"].items())
+            value = "" if prm["default"] is None else value_text(prm["default"])
             parts.append(f"<tr><td>{e(prm['name'])}</td><td>{e(prm['type'])}</td><td>{e(prm['semantic'] or '')}</td>"
                          f"<td>{e(value)}</td><td>{e(annos)}</td></tr>")
         parts.append("</table>")

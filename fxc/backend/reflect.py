@@ -26,6 +26,16 @@ def value_json(v):
     return v
 
 
+def value_text(v) -> str:
+    """A reflection value as a person reads it (fxc info, the gallery): floats at single
+    precision, lists as {a, b}, strings quoted."""
+    if isinstance(v, float):
+        return f"{v:.7g}"
+    if isinstance(v, list):
+        return "{" + ", ".join(value_text(x) for x in v) + "}"
+    return repr(v) if isinstance(v, str) else str(v)
+
+
 def script_json(script: tuple[ScriptCommand, ...] | None):
     if script is None:
         return None
