@@ -8,10 +8,11 @@ raises on a user error.  Rendering is separate: clang style text (`file:line:col
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import field
 from enum import Enum
 from typing import Iterable, Iterator
 
+from .dataclass_cache import dataclass
 from .source import Span
 
 

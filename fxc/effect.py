@@ -8,10 +8,11 @@ values by the state tables.  Nothing here refers to the checker's internals.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from functools import cached_property
 from typing import Union
 
+from .dataclass_cache import dataclass
 from .semantic.types import Type
 from .source import Span
 

@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import html
 import time
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
+from .dataclass_cache import dataclass
 from .backend.reflect import value_text
 from .paths import safe_file_name
 

@@ -11,9 +11,10 @@ import functools
 import gc
 import sys
 import threading
-from dataclasses import dataclass, field, replace
+from dataclasses import field, replace
 from typing import TYPE_CHECKING, Mapping, Sequence
 
+from .dataclass_cache import dataclass
 from .diagnostics import Diagnostics, FatalError
 from .source import SourceFile, SourceManager
 from .syntax import ast as A

@@ -12,7 +12,9 @@ import bisect
 import errno
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
+
+from .dataclass_cache import dataclass
 
 _LINE_BREAK = re.compile(r"\r\n|\r|\n")
 

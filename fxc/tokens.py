@@ -7,8 +7,8 @@ the use site and name the macro.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
+from .dataclass_cache import dataclass
 from .source import Span
 
 # Token kinds.

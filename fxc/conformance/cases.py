@@ -38,9 +38,10 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
+from ..dataclass_cache import dataclass
 from . import AREAS, RUNTIME_AREAS
 
 DEFAULT_TOLERANCE = 1e-6

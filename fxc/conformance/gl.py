@@ -28,10 +28,11 @@ import ctypes
 import ctypes.util
 import functools
 import os
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import numpy as np
 
+from ..dataclass_cache import dataclass
 from ..runtime.context import gl
 from ..runtime import samplers as SP
 from . import textures as TX

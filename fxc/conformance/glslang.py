@@ -30,9 +30,10 @@ from __future__ import annotations
 import hashlib
 import re
 import tempfile
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
+from ..dataclass_cache import dataclass
 from ..syntax import ast as A
 from . import spirv_module as SM
 from .gl import SpirvProgram, TextureBinding, normal_semantic

@@ -6,11 +6,12 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
 import numpy as np
 
+from ..dataclass_cache import dataclass
 from . import AREAS, RUNTIME_AREAS
 from .cases import Case, CaseFile, compile_options, load, render_errors
 from .gl import CLEAR, Draw, GlslProgram, RenderError, SpirvProgram, TextureBinding

@@ -5,7 +5,9 @@ interface variables and the uniform block's layout read from a module, and small
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass, field
+from dataclasses import field
+
+from ..dataclass_cache import dataclass
 
 OP_NAME, OP_MEMBER_NAME, OP_EXTENSION, OP_ENTRY_POINT, OP_EXECUTION_MODE = 5, 6, 10, 15, 16
 MODE_ORIGIN_UPPER_LEFT, MODE_ORIGIN_LOWER_LEFT = 7, 8

@@ -7,8 +7,9 @@ and the stage's interface variables, each tied to its HLSL semantic.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 
+from ..dataclass_cache import dataclass
 from ..semantic import ir
 from ..semantic import types as T
 

@@ -16,8 +16,9 @@ stay uint8, everything wider (16-bit unorm, 10-bit, half and single floats) beco
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass
 from pathlib import Path
+
+from ..dataclass_cache import dataclass
 
 import numpy as np
 

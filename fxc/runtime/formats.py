@@ -9,7 +9,8 @@ makes GL sample what Direct3D samples.  X8 formats also keep alpha at 1 when the
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from ..dataclass_cache import dataclass
+
 
 
 @dataclass(frozen=True)

@@ -12,8 +12,10 @@ faces are counter-clockwise, are turned round on loading.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
+
+from ..dataclass_cache import dataclass
 
 import numpy as np
 

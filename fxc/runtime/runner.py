@@ -20,11 +20,12 @@ Host rules (reference/DXSAS.md §4.3):
 from __future__ import annotations
 
 import time as _time
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
 import numpy as np
 
+from ..dataclass_cache import dataclass
 from ..diagnostics import render_all
 from ..effect import Pass, Technique
 from ..pipeline import Options, compile_file

@@ -9,7 +9,9 @@ meshes' counter-clockwise outside faces this makes them Direct3D front faces.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
+
+from ..dataclass_cache import dataclass
 
 import numpy as np
 

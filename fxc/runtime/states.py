@@ -13,8 +13,8 @@ states are GL_FRONT's (reference/STATES.md §3.5).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
+from ..dataclass_cache import dataclass
 from ..semantic.states import defaults
 from . import glraw
 

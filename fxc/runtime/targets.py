@@ -11,8 +11,8 @@ thousand effects in a row reuses a handful of back buffers.  Both report what th
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
+from ..dataclass_cache import dataclass
 from ..effect import Effect, Parameter
 from . import glraw
 from .formats import DEFAULT_COLOR, DEFAULT_DEPTH, Format, find_format

@@ -10,8 +10,9 @@ into the effect model by `fxc.semantic.techniques`.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, field, replace
+from dataclasses import field, replace
 
+from ..dataclass_cache import dataclass
 from ..diagnostics import Diagnostics, Note
 from ..source import Span
 from ..syntax import ast as A

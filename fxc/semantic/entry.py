@@ -9,8 +9,8 @@ that stage and shader model (the intrinsic table's `stages` and `min_sm` columns
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 
+from ..dataclass_cache import dataclass
 from ..diagnostics import Note
 from ..source import Span
 from . import ir, semantics

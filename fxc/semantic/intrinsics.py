@@ -23,9 +23,10 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
 from functools import lru_cache
 
+from ..dataclass_cache import dataclass
 from . import types as T
 from .types import Kind, Rank, Type
 from .values import componentwise, scalar_cast

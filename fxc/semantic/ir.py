@@ -7,9 +7,10 @@ resolved to symbols, so no later stage repeats a decision the checker made.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import field, fields
 from functools import cached_property
 
+from ..dataclass_cache import dataclass
 from ..source import Span
 from . import types as T
 from .intrinsics import Resolved

@@ -8,7 +8,8 @@ this table and lowering maps semantics to GLSL with the same rows (the `glsl` co
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+
+from ..dataclass_cache import dataclass
 
 
 @dataclass(frozen=True)

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 
+from ..dataclass_cache import dataclass
 from ..effect import Ref, ShaderBinding
 
 GROUPS = ("pass", "sampler", "SamplerState", "BlendState", "DepthStencilState", "RasterizerState")

@@ -7,8 +7,9 @@ what diagnostics print.  The conversion ranks here are the ones overload resolut
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from enum import Enum, IntEnum
+
+from ..dataclass_cache import dataclass
 
 
 class Kind(str, Enum):

@@ -10,9 +10,10 @@ sum of many terms is a deep left-nested tree), so they work at any depth.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import field, fields
 from typing import Iterator, Union
 
+from ..dataclass_cache import dataclass
 from ..source import Span
 
 

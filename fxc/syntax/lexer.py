@@ -10,8 +10,8 @@ declare one in the current brace level) so `(S)0` parses as a cast.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 
+from ..dataclass_cache import dataclass
 from .. import tokens as T
 from ..diagnostics import Diagnostics, Note
 from ..tokens import PPToken

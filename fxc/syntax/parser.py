@@ -11,13 +11,12 @@ from __future__ import annotations
 
 import functools
 import itertools
-import marshal
-import os
 import re
 from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from .. import cache
 from ..diagnostics import Diagnostics, Note
 from ..source import Span
 from ..tokens import PPToken
@@ -632,17 +631,11 @@ def _driver() -> _Tables:
     return _Tables(_table_data(), _Builder())
 
 
-# The table is a function of the grammar alone: fxc keeps it in a per-user cache file, read with
-# marshal (plain data only: dicts, lists, tuples, strings, numbers), so a run that meets no syntax
+# The table is a function of the grammar alone: fxc keeps it in the per-user cache (fxc.cache), read
+# with marshal (plain data only: dicts, lists, tuples, strings, numbers), so a run that meets no syntax
 # error neither imports Lark nor loads Lark's own cache.  A missing, stale or unreadable file is
 # made again from Lark; one that cannot be written is no error.
 _TABLE_FORMAT = 1
-
-
-def _cache_file(key: str) -> Path:
-    base = os.environ.get("XDG_CACHE_HOME") or os.environ.get("LOCALAPPDATA") \
-        or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "fxc" / f"lalr-{key}.marshal"
 
 
 @functools.cache
@@ -651,22 +644,13 @@ def _table_data() -> dict:
 
     text = _grammar_text()
     key = f"{_TABLE_FORMAT}-{zlib.crc32(text.encode()):08x}-{len(text)}"
-    path = _cache_file(key)
-    try:
-        data = marshal.loads(path.read_bytes())
-        if isinstance(data, dict) and data.get("key") == key and data.get("grammar") == text:
-            return data
-    except (OSError, ValueError, EOFError, TypeError):
-        pass
+    path = cache.cache_file(f"lalr-{key}.marshal")
+    data = cache.load(path)
+    if isinstance(data, dict) and data.get("key") == key and data.get("grammar") == text:
+        return data
     data = _Tables.data_from_lark(_lark())
     data["key"], data["grammar"] = key, text
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-        tmp.write_bytes(marshal.dumps(data))
-        os.replace(tmp, path)
-    except (OSError, ValueError):
-        pass
+    cache.store(path, data)
     return data
 
 
