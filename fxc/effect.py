@@ -3,7 +3,8 @@
 The checker builds it; the back end reflects it to JSON; the runtime runs it.  Values are Python
 data (bool, int, float, str, tuples for vectors and rows of matrices), references to other
 effect parameters are `Ref`, bare identifiers in state values are resolved to their enumeration
-values by the state tables.  Nothing here refers to the checker's internals.
+values by the state tables.  Nothing here refers to the checker's internals but a `Preshader`'s
+expression.
 """
 
 from __future__ import annotations
@@ -25,7 +26,21 @@ class Ref:
     index: int | None = None  # `vsArray[2]`
 
 
-Value = Union[bool, int, float, str, tuple, Ref, None]
+@dataclass(frozen=True)
+class Preshader:
+    """A compile argument computed from effect parameters: `compile ps_3_0 PS(Index * 2)`.
+
+    Direct3D evaluates it on the CPU before each draw (a preshader); fxc substitutes it into the
+    specialised entry point, so the shader computes it from the same parameters on every draw.
+    `expr` is the checker's IR of the argument, converted to the parameter's type: the one value
+    here that is not plain data, kept because lowering needs nothing else.
+    """
+
+    expr: object
+    text: str            # as written, for people
+
+
+Value = Union[bool, int, float, str, tuple, Ref, Preshader, None]
 
 
 @dataclass(frozen=True)
@@ -60,7 +75,7 @@ class ShaderBinding:
     stage: str                     # vs, ps, gs, hs, ds, cs
     profile: str                   # vs_3_0, ps_4_0, ...
     entry: str                     # the HLSL function
-    args: tuple[Value, ...]        # the bound `uniform` parameters, folded, or Ref to parameters
+    args: tuple[Value, ...]        # the bound `uniform` parameters: folded, Ref to a parameter, or Preshader
     span: Span | None = field(default=None, compare=False, repr=False)
 
 

@@ -9,7 +9,7 @@ import pytest
 
 from check_helpers import (PASS_3_0, VS_PS, check_clean, check_ok, diags, expr_type, function, nodes,
                            parameter_value, statement_expr, technique)
-from fxc.effect import Ref, ScriptCommand, ShaderBinding, StateAssignment
+from fxc.effect import Preshader, Ref, ScriptCommand, ShaderBinding, StateAssignment
 from fxc.pipeline import check_file
 from fxc.semantic import ir
 from fxc.semantic import types as T
@@ -483,6 +483,17 @@ def test_compile_arguments_bound_to_uniform_parameters():
     p = r.effect.techniques[0].passes[0]
     assert p.shader("vs") == ShaderBinding("vs", "vs_3_0", "VS", (1.0, Ref("WVP")))
     assert p.shader("ps") == ShaderBinding("ps", "ps_2_0", "PS", (Ref("Tint"), 3))
+
+
+def test_compile_argument_computed_from_parameters_is_a_preshader():
+    r = check_clean("float passnumber; int npasses = 4; static const float Half = 0.5;\n"
+                    "float4 VS(float4 p : POSITION, uniform float t) : POSITION { return p * t; }\n"
+                    "float4 PS() : COLOR { return 1; }\n"
+                    "technique T { pass P { VertexShader = compile vs_2_0 VS(passnumber / (npasses - 1.0) + Half); "
+                    "PixelShader = compile ps_2_0 PS(); } }")
+    (arg,) = r.effect.techniques[0].passes[0].shader("vs").args
+    assert isinstance(arg, Preshader) and arg.text == "passnumber / (npasses - 1.0) + Half"
+    assert arg.expr.type == T.FLOAT
 
 
 def test_shader_variables_and_shader_arrays():

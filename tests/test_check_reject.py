@@ -1029,11 +1029,15 @@ CASES = [
      "t.fx:1:1: note: 'VS' is declared here\n"
      'float4 VS(float4 p : POSITION, uniform float k) : POSITION { return p * k; }\n'
      '^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
-    ('compile_argument_not_constant',
+    ('compile_argument_reads_static',
      'float4 VS(float4 p : POSITION, uniform float k) : POSITION { return p * k; }\nfloat4 PS() : COLOR { return 1; }\nstatic float s = 1;\ntechnique T { pass P { VertexShader = compile vs_3_0 VS(sin(s)); PixelShader = compile ps_3_0 PS(); } }',
-     "t.fx:4:57: error: the argument for uniform parameter 'k' must be a constant or an effect parameter [not-constant]\n"
+     "t.fx:4:61: error: the argument for uniform parameter 'k' reads the static variable 's'; compile arguments "
+     "may read effect parameters and constants [not-constant]\n"
      'technique T { pass P { VertexShader = compile vs_3_0 VS(sin(s)); PixelShader = compile ps_3_0 PS(); } }\n'
-     '                                                        ^~~~~~\n'),
+     '                                                            ^\n'
+     "t.fx:3:14: note: 's' is declared here\n"
+     'static float s = 1;\n'
+     '             ^~~~~\n'),
     ('compile_argument_wrong_type',
      'texture tx;\nfloat4 VS(float4 p : POSITION, uniform float k) : POSITION { return p * k; }\nfloat4 PS() : COLOR { return 1; }\ntechnique T { pass P { VertexShader = compile vs_3_0 VS(tx); PixelShader = compile ps_3_0 PS(); } }',
      "t.fx:4:57: error: cannot bind 'tx' ('texture') to uniform parameter 'k' ('float') [bad-conversion]\n"

@@ -1,14 +1,16 @@
 """Pass 1: bind an entry point's `uniform` parameters to its `compile` arguments.
 
 `compile ps_3_0 PS(2, LightColor)` makes a copy of PS without its uniform parameters, in which the
-first reads as the constant 2 and the second as the effect parameter LightColor.
+first reads as the constant 2 and the second as the effect parameter LightColor; an argument computed
+from parameters (`PS(Index * 2)`, a preshader in Direct3D) becomes a local of the copy, computed from
+those parameters when the shader starts.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
 
-from ..effect import Ref, ShaderBinding
+from ..effect import Preshader, Ref, ShaderBinding
 from ..semantic import ir
 from ..semantic import types as T
 
@@ -30,12 +32,17 @@ def specialise(module: ir.Module, binding: ShaderBinding, globals_by_name: dict[
     fn = find_entry(module, binding)
     uniforms = [p for p in fn.decl.params if "uniform" in p.modifiers]
     replacement: dict[int, object] = {}
+    prologue: list[ir.Stmt] = []
     for p, arg in zip(uniforms, binding.args):
         if isinstance(arg, Ref):
             g = globals_by_name[arg.name]
             replacement[p.uid] = lambda span, g=g, t=p.type: (
                 ir.VarRef(g.type, g, span=span) if g.type == t
                 else ir.Convert(t, ir.VarRef(g.type, g, span=span), span=span))
+        elif isinstance(arg, Preshader):  # computed once, into a local of the parameter's name
+            local = replace(p, storage="local", modifiers=tuple(m for m in p.modifiers if m != "uniform"))
+            prologue.append(ir.Local(local, arg.expr, span=p.span))
+            replacement[p.uid] = lambda span, v=local: ir.VarRef(v.type, v, span=span)
         else:
             replacement[p.uid] = lambda span, v=arg, t=p.type: _const(v, t, span)
 
@@ -45,5 +52,7 @@ def specialise(module: ir.Module, binding: ShaderBinding, globals_by_name: dict[
         return None
 
     body = ir.transform(fn.body, bind)
+    if prologue:
+        body = ir.Block((*prologue, *body.stmts), span=body.span)
     decl = replace(fn.decl, params=tuple(p for p in fn.decl.params if "uniform" not in p.modifiers))
     return ir.Function(decl, body)

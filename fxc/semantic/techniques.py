@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 
 from ..diagnostics import Note
-from ..effect import Annotation, Effect, Parameter, Pass, Ref, ScriptCommand, ShaderBinding, \
+from ..effect import Annotation, Effect, Parameter, Pass, Preshader, Ref, ScriptCommand, ShaderBinding, \
     StateAssignment, Technique
 from ..syntax import ast as A
 from . import ir, states
@@ -470,10 +470,24 @@ class EffectBuilder:
             try:
                 values.append(fold(c, self.c.consts))
             except NotConstant:
-                self.error("not-constant", f"the argument for uniform parameter '{p.name}' must be a constant "
-                           "or an effect parameter", a.span)
-                return _FAILED
+                value = self.preshader(c, p, a.span)
+                if value is None:
+                    return _FAILED
+                values.append(value)
         return ShaderBinding(stage, profile, entry, tuple(values), span), decl
+
+
+    def preshader(self, x: ir.Expr, param: ir.Variable, span) -> Preshader | None:
+        """An argument computed from parameters, or None after an error: it may read effect
+        parameters and constants, not a static variable (a shader may change it before it reads the
+        argument, while Direct3D computes the argument once, from the initial value)."""
+        for n in ir.walk(x):
+            if isinstance(n, ir.VarRef) and n.var.storage == "static":
+                self.error("not-constant", f"the argument for uniform parameter '{param.name}' reads the static "
+                           f"variable '{n.var.name}'; compile arguments may read effect parameters and constants",
+                           n.span or span, Note(f"'{n.var.name}' is declared here", n.var.span))
+                return None
+        return Preshader(x, span.text if span is not None else "")
 
 
 class _Failed:

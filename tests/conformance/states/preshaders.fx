@@ -11,6 +11,6 @@ float4 Scaled(uniform float k) : COLOR { return float4(1, k, k * k, 0); }
 
 // Index * 2 = 0, 2, 4, 6: (4, 12, 56)
 technique CompileArgumentExpression < float4 Expected = {4, 12, 56, 0}; string Script = CLEAR(Black) "LoopByCount=Four; LoopGetIndex=Index; Pass=P; LoopEnd;";
-    string XFail = "fxc rejects a compile argument that is an expression of parameters ('the argument for uniform parameter must be a constant or an effect parameter'): there are no preshaders"; >
+>
 { pass P { VertexShader = compile vs_3_0 QuadAt(0.5, 1); PixelShader = compile ps_3_0 Scaled(Index * 2); ZEnable = false;
            AlphaBlendEnable = true; SrcBlend = One; DestBlend = One; } }
