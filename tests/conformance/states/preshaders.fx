@@ -1,7 +1,7 @@
 // A compile argument that is an expression of parameters (FX Composer's MoBlur and SpinBlur
 // write `compile vs_2_0 spinVS(passnumber / (npasses - 1.0))`): the effect evaluates it before
 // each draw (a preshader), so a LoopGetIndex that changes the parameter changes the argument.
-// Alone in its file: fxc rejects the whole effect, which the runtime then cannot load.
+// fxc computes it in the shader, from the same parameters, on every draw.
 #include "states.fxh"
 
 int Four = 4;
