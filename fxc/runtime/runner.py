@@ -149,6 +149,7 @@ class EffectRunner:
         self.active = self.main
         self._frame_params: dict = {}
         self._scene: Scene | None = None
+        self._host_values: dict = {}
         # GPU time of each draw, by (technique, pass), from timer queries made once per pass
         self.profile = profile
         self.queries: dict[tuple[str, str], object] = {}
@@ -171,6 +172,7 @@ class EffectRunner:
         self._scene = scene or Scene()
         self._scene.time = time
         self._scene.frame = self.frame_index
+        self._host_values = {}  # the scene is fixed for the frame: each value is worked out once
         try:
             self.targets.ensure(self.size)
         except TargetError as e:
@@ -297,6 +299,15 @@ class EffectRunner:
             return self.loop_values[name]
         if name in self._frame_params:
             return self._frame_params[name]
+        key = (id(self.active.effect), name)
+        if key in self._host_values:
+            return self._host_values[key]
+        value = self._host_values[key] = self._host_value(name, semantic)
+        return value
+
+    def _host_value(self, name: str, semantic: str | None):
+        """What the host gives a parameter this frame: a SAS semantic's value, a bound light, a
+        host override, or else its initial value."""
         param = self.active.effect.parameter(name)
         scene = self._scene or Scene()
         if semantic:

@@ -17,16 +17,21 @@ import numpy as np
 
 
 def look_at_rh(eye, target, up=(0.0, 1.0, 0.0)) -> np.ndarray:
-    eye, target, up = (np.asarray(v, "f8") for v in (eye, target, up))
-    z = eye - target
-    z /= np.linalg.norm(z)
-    x = np.cross(up, z)
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    m = np.eye(4)
-    m[:3, 0], m[:3, 1], m[:3, 2] = x, y, z
-    m[3, :3] = [-x @ eye, -y @ eye, -z @ eye]
-    return m
+    """Direct3D's LookAtRH.  Written with floats, not numpy's cross products: it runs for every
+    frame's matrix parameters, and numpy's small-array overhead made it most of a draw's CPU time."""
+    ex, ey, ez = (float(c) for c in eye)
+    zx, zy, zz = ex - float(target[0]), ey - float(target[1]), ez - float(target[2])
+    n = math.sqrt(zx * zx + zy * zy + zz * zz)
+    zx, zy, zz = zx / n, zy / n, zz / n
+    ux, uy, uz = (float(c) for c in up)
+    xx, xy, xz = uy * zz - uz * zy, uz * zx - ux * zz, ux * zy - uy * zx
+    n = math.sqrt(xx * xx + xy * xy + xz * xz)
+    xx, xy, xz = xx / n, xy / n, xz / n
+    yx, yy, yz = zy * xz - zz * xy, zz * xx - zx * xz, zx * xy - zy * xx
+    return np.array([[xx, yx, zx, 0.0],
+                     [xy, yy, zy, 0.0],
+                     [xz, yz, zz, 0.0],
+                     [-(xx * ex + xy * ey + xz * ez), -(yx * ex + yy * ey + yz * ez), -(zx * ex + zy * ey + zz * ez), 1.0]])
 
 
 def perspective_rh(fov_y: float, aspect: float, near: float, far: float) -> np.ndarray:
