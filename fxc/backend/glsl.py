@@ -97,6 +97,8 @@ class Emitter:
         self.helpers: dict[tuple, str] = {}
         self.extensions: set[str] = set()
         self.names: dict[int, str] = {}          # variable uid -> GLSL name
+        # combined samplers are global names of their own: no local or parameter may hide one
+        self.reserved = {glsl_name(b.name) for b in prog.samplers.values()}
         self.fn_names: dict[int, str] = {}       # function uid -> GLSL name
         self.lines: list[str] = []
         self.depth = 0
@@ -155,7 +157,7 @@ class Emitter:
         if name is None:
             base = glsl_name(v.name)
             name, k = base, 2
-            taken = set(self.names.values())
+            taken = set(self.names.values()) | self.reserved
             while name in taken:
                 name, k = f"{base}_{k}", k + 1
             self.names[v.uid] = name

@@ -47,6 +47,16 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                      nodes=None) -> dict[tuple, SamplerBinding]:
     """nodes: a collect.BodyNodes, when the caller has walked the function bodies already."""
     out: dict[tuple, SamplerBinding] = {}
+    # A DX10 pair's name is made up (`t_s`): it must not be a name the program already has.
+    taken = set(globals_by_name) | {fn.decl.name for fn in functions if isinstance(fn, ir.Function)}
+
+    def pair_name(base: str) -> str:
+        name, k = base, 2
+        while name in taken:
+            name, k = f"{base}_{k}", k + 1
+        taken.add(name)
+        return name
+
     for fn in functions:
         for n in (nodes(fn) if nodes is not None else ir.walk(fn.body)):
             if isinstance(n, ir.IntrinsicCall) and n.name.startswith("tex") and n.args:
@@ -72,7 +82,7 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                     continue
                 dim = _TEXTURE_DIM.get(n.obj.type.dim, "2D")
                 shadow = "Shadow" if n.name.startswith("SampleCmp") else ""
-                name = f"{tvar.name}_{svar.name}" if svar else tvar.name
+                name = pair_name(f"{tvar.name}_{svar.name}") if svar else tvar.name
                 out[key] = SamplerBinding(name, f"{_prefix(n.obj.type)}sampler{dim}{shadow}",
                                           svar.name if svar else None, tvar.name, len(out))
     return out
