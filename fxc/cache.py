@@ -21,18 +21,29 @@ def cache_file(name: str) -> Path:
 
 
 def load(path: Path):
-    """The file's data, or None where it is missing or not marshal data."""
+    """The file's data, or None where it is missing, not marshal data, or not private to this user.
+
+    A cache file holds code objects (fxc.dataclass_cache), so it is trusted as Python trusts its
+    own bytecode caches, and a little less: on POSIX a file (or its directory) that another user
+    owns or may write is not read."""
     try:
-        return marshal.loads(path.read_bytes())
+        if hasattr(os, "getuid"):
+            for p in (path, path.parent):
+                st = p.stat()
+                if st.st_uid != os.getuid() or st.st_mode & 0o022:
+                    return None
+        data = path.read_bytes()
+        return marshal.loads(data)
     except (OSError, ValueError, EOFError, TypeError):
         return None
 
 
 def store(path: Path, data) -> None:
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
+        path.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
         tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
         tmp.write_bytes(marshal.dumps(data))
+        os.chmod(tmp, 0o600)
         os.replace(tmp, path)
     except (OSError, ValueError):
         pass

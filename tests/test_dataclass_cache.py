@@ -62,6 +62,16 @@ def test_broken_cache_is_made_again(tmp_path):
     assert probe(tmp_path)["compiled"] == 0
 
 
+@pytest.mark.skipif(not hasattr(os, "getuid"), reason="POSIX ownership and modes")
+def test_cache_others_may_write_is_not_read(tmp_path):
+    probe(tmp_path)
+    (path,) = cache_files(tmp_path)
+    path.chmod(0o666)
+    assert probe(tmp_path)["compiled"] > 300  # not trusted: compiled again, and stored privately
+    assert path.stat().st_mode & 0o777 == 0o600
+    assert probe(tmp_path)["compiled"] == 0
+
+
 def test_unwritable_cache_is_no_error(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("a file where the cache directory would go")

@@ -295,16 +295,27 @@ def test_string_escapes_are_decoded_as_c_does():
     assert values == {"a": "plain", "b": "tab\there\n", "c": 'q"uote\\ AA\x00z N{X} u1234 ?'}
 
 
+# The only two: the per-user cache reads what fxc itself wrote (fxc/cache.py), and the dataclass
+# code cache runs the code it compiled from the standard library's own method texts.
+_EVALUATION_ALLOWED = {("cache.py", "marshal.loads(data)"), ("dataclass_cache.py", "exec(code, globals, locals)")}
+
+
 def test_no_python_evaluation_in_the_compiler():
-    """No eval, exec, literal_eval or unpickling anywhere in fxc (marshal reads only fxc's own
-    parser tables, from its cache directory)."""
+    """No eval, exec, literal_eval or unpickling anywhere in fxc, but the two uses of its own
+    cache; nothing an effect contains reaches either."""
     import re as _re
 
     pattern = _re.compile(r"(?<![\w.])(eval|exec|literal_eval|__import__)\(|pickle\.loads?\(|marshal\.loads?\(")
-    offenders = []
+    offenders, allowed = [], set()
     for path in sorted((ROOT / "fxc").rglob("*.py")):
         for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             code = line.split("#", 1)[0]
-            if pattern.search(code) and not ("marshal.load" in code and path.name == "parser.py"):
+            if not pattern.search(code):
+                continue
+            use = next(((path.name, a) for n, a in _EVALUATION_ALLOWED if n == path.name and a in code), None)
+            if use is not None:
+                allowed.add(use)
+            else:
                 offenders.append(f"{path.relative_to(ROOT)}:{k}: {line.strip()}")
     assert not offenders, "\n".join(offenders)
+    assert allowed == _EVALUATION_ALLOWED  # the allowance names lines that exist
