@@ -376,20 +376,19 @@ def test_campaign_pixel_input_written_by_a_geometry_shader():
 
 def test_campaign_out_argument_of_another_type():
     """Found by a campaign (mut/2027/5160): a float1 passed to an `inout float4` parameter became
-    `Accumulate(vec4(acc), x)`, not a GLSL l-value.  Now a diagnostic at the argument (HLSL
-    converts such an argument in and back out); one of the same GLSL type (float1 for float,
-    half for float) is passed as it is."""
+    `Accumulate(vec4(acc), x)`, not a GLSL l-value.  HLSL converts such an argument in and back
+    out: the call now goes through a wrapper that does both conversions; one of the same GLSL
+    type (float1 for float, half for float) is passed as it is."""
     text = VS_PS.format(body="float1 acc = 1; Acc(acc, 2); return acc;", sm="3_0")
     text = "void Acc(inout float4 acc, float4 x) { acc += x; }\n" + text
-    r = compile_source(text, "t.fx", "glsl330")
-    [d] = [d for d in r.diags if d.severity.value == "error"]
-    assert d.code == "unsupported" and d.message.startswith(
-        "an out or inout argument of type 'float1' for a parameter of type 'float4' is not supported")
-    assert d.span.text == "acc"
+    assert_all_pass([Input("mut/2027/5160", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+    ps = compile_source(text, "t.fx", "glsl330").passes[0].sources["ps"]
+    assert "void fxc_Acc_out1(inout float a0, vec4 a1)" in ps and "fxc_Acc_out1(acc, vec4(2.0));" in ps
     same = "void Acc(inout float acc, float x) { acc += x; }\n" + VS_PS.format(
         body="float1 acc = 1; Acc(acc, 2); half h = 1; Acc(h, 1); float s1, c1; sincos(h, s1, c1); return acc + h + s1;",
         sm="3_0")
     assert_all_pass([Input("mut/2027/5160", same, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+    assert "_out1" not in compile_source(same, "t.fx", "glsl330").passes[0].sources["ps"]
 
 
 def test_campaign_bool_vertex_input_and_float3_vpos():

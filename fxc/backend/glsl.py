@@ -10,8 +10,10 @@ VPOS grows downwards.  Everything GLSL lacks is a helper function written only w
 
 from __future__ import annotations
 
+import itertools
 import math
 import struct
+from dataclasses import replace
 
 from ..diagnostics import Diagnostics
 from ..semantic import intrinsics, ir
@@ -67,6 +69,18 @@ class Unsupported(Exception):
         self.span = span
 
 
+def _has_side_effects(e: ir.Expr) -> bool:
+    """Whether evaluating e can change anything: an assignment, ++ / --, a call of a user function
+    (which may write statics or discard), clip, or an intrinsic with out arguments."""
+    for n in ir.walk(e):
+        if isinstance(n, (ir.Assign, ir.IncDec, ir.Call)):
+            return True
+        if isinstance(n, (ir.IntrinsicCall, ir.MethodCall)) and (
+                n.name == "clip" or any(d != "in" for d in n.resolved.directions)):
+            return True
+    return False
+
+
 def float_literal(v: float, constant: bool = False) -> str:
     """A GLSL literal that reads back as exactly this 32-bit value.  NaN and infinity are bit
     casts, which a GLSL constant expression (a `const` initialiser) may not call: there
@@ -103,6 +117,8 @@ class Emitter:
         self.lines: list[str] = []
         self.depth = 0
         self.temp = 0
+        self.wrappers: dict[tuple, str] = {}     # converted out arguments: call shape -> wrapper name
+        self._uids = itertools.count(-1, -1)    # the wrappers' own variables and functions
 
     # ------------------------------------------------------------------ types
 
@@ -265,6 +281,9 @@ class Emitter:
         if op == "%" and kind is not None and kind.is_float:
             h = self.helper("fmod", self.type(lt))
             return f"{h}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+        if op in ("&&", "||") and _has_side_effects(e.right):  # GLSL would skip the right operand
+            h = self.helper("and" if op == "&&" else "or", "bool")
+            return f"{h}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
         prec = BINARY_PREC[op]
         return f"{self.expr(e.left, prec)} {op} {self.expr(e.right, prec + 1)}", prec
 
@@ -306,6 +325,10 @@ class Emitter:
     def e_Conditional(self, e: ir.Conditional):
         ct = e.cond.type
         if isinstance(ct, T.Scalar) or T.is_scalarish(ct):
+            if not isinstance(e.type, T.Array) and (_has_side_effects(e.then) or _has_side_effects(e.otherwise)):
+                h = self.helper("choose", self.type(e.type))  # GLSL would evaluate one side only
+                return (f"{h}({self.expr(e.cond, ASSIGN)}, {self.expr(e.then, ASSIGN)}, "
+                        f"{self.expr(e.otherwise, ASSIGN)})"), PRIMARY
             return (f"{self.expr(e.cond, LOGOR)} ? {self.expr(e.then, ASSIGN)} : "
                     f"{self.expr(e.otherwise, ASSIGN)}"), COND
         kind = T.kind_of(e.type)
@@ -449,20 +472,66 @@ class Emitter:
         return t.fields[k].type if k < len(t.fields) else None
 
     def e_Call(self, e: ir.Call):
-        name = self.fn_names[e.func.uid]
-        for a, param in zip(e.args, e.func.params):
-            if param.direction != "in":
-                self.out_argument(a)
-        return f"{name}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
+        directions = [p.direction for p in e.func.params]
+        if self.converted_out_arguments(e.args, directions):
+            return self.call_through_wrapper(e, directions), PRIMARY
+        return f"{self.fn_names[e.func.uid]}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
 
-    def out_argument(self, x: ir.Expr) -> None:
-        """An out / inout argument must stay a GLSL l-value: one converted to another GLSL type
-        (HLSL converts it in and back out, with a truncation warning) is not supported."""
-        if isinstance(x, ir.Convert) and T.is_flat_numeric(x.type) and T.is_flat_numeric(x.operand.type) \
-                and self.type(x.type) != self.type(x.operand.type):
-            raise Unsupported(f"an out or inout argument of type '{x.operand.type}' for a parameter of type "
-                              f"'{x.type}' is not supported by the GLSL back end; pass a variable of type "
-                              f"'{x.type}'", x.span)
+    def converted_out_arguments(self, args, directions) -> list[int]:
+        """Which out / inout arguments HLSL converts (in, and back out when the call returns)."""
+        return [k for k, (x, d) in enumerate(zip(args, directions))
+                if d != "in" and isinstance(x, ir.Convert) and T.is_flat_numeric(x.type)
+                and T.is_flat_numeric(x.operand.type) and self.type(x.type) != self.type(x.operand.type)]
+
+    def call_through_wrapper(self, e: ir.Call | ir.IntrinsicCall, directions) -> str:
+        """A call whose out / inout arguments are converted, through a GLSL function that takes
+        them in the arguments' own types: it converts them into temporaries of the parameters'
+        types, makes the call, and stores them back converted, so they change when the call
+        returns, as in HLSL, wherever the call is (a loop condition, an operand of &&)."""
+        converted = self.converted_out_arguments(e.args, directions)
+        outer = [x.operand if k in converted else x for k, x in enumerate(e.args)]
+        callee = ("call", e.func.uid) if isinstance(e, ir.Call) else ("intrinsic", e.name)
+        key = (*callee, tuple(x.type for x in outer), tuple(directions))
+        name = self.wrappers.get(key)
+        if name is None:
+            name = self.wrappers[key] = self.wrapper(e, directions, converted, outer, key)
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in outer)})"
+
+    def wrapper(self, e, directions, converted, outer, key) -> str:
+        uid = self._uids.__next__
+        params = tuple(ir.Variable(f"a{k}", x.type, "param", uid(), direction=d)
+                       for k, (x, d) in enumerate(zip(outer, [*directions, *["in"] * len(outer)])))
+        temps = {k: ir.Variable(f"t{k}", e.args[k].type, "local", uid()) for k in converted}
+        ref = lambda v: ir.VarRef(v.type, v)  # noqa: E731
+        body: list[ir.Stmt] = [
+            ir.Local(t, None if directions[k] == "out" else ir.Convert(t.type, ref(params[k])))
+            for k, t in temps.items()]
+        call = replace(e, args=tuple(ref(temps[k]) if k in temps else ref(p) for k, p in enumerate(params)))
+        result = None
+        if call.type == T.VOID:
+            body.append(ir.ExprStmt(call))
+        else:
+            result = ir.Variable("r", call.type, "local", uid())
+            body.append(ir.Local(result, call))
+        for k, t in temps.items():
+            body.append(ir.ExprStmt(ir.Assign(params[k].type, "=", ref(params[k]),
+                                              ir.Convert(params[k].type, ref(t)))))
+        if result is not None:
+            body.append(ir.Return(ref(result)))
+        base = self.fn_names[e.func.uid] if isinstance(e, ir.Call) else e.name
+        name = f"fxc_{base}_out{len(self.wrappers) + 1}"
+        decl = ir.FunctionDecl(name, call.type, params, None, uid())
+        self.fn_names[decl.uid] = name
+        saved = self.lines, self.depth
+        self.lines, self.depth = [], 0
+        if isinstance(e, ir.Call):  # the callee is defined further down: declare it first
+            self.line(f"{self.type(e.func.return_type)} {self.fn_names[e.func.uid]}("
+                      + ", ".join(("" if p.direction == "in" else p.direction + " ") + self.decl(p.type, f"p{k}")
+                                  for k, p in enumerate(e.func.params)) + ");")
+        self.function(ir.Function(decl, ir.Block(tuple(body))))
+        self.helpers[("out-arguments", key)] = "\n".join(self.lines).rstrip()
+        self.lines, self.depth = saved
+        return name
 
     def e_IntrinsicCall(self, e: ir.IntrinsicCall):
         return self.intrinsic(e.name, e.args, e), PRIMARY
@@ -474,9 +543,8 @@ class Emitter:
 
     def intrinsic(self, name: str, args, e) -> str:
         resolved = getattr(e, "resolved", None)
-        for x, direction in zip(args, resolved.directions if resolved is not None else ()):
-            if direction != "in":
-                self.out_argument(x)
+        if resolved is not None and self.converted_out_arguments(args, resolved.directions):
+            return self.call_through_wrapper(e, resolved.directions)
         a = [self.expr(x, ASSIGN) for x in args]      # as call arguments
         p = [self.expr(x, POSTFIX) for x in args]     # as operands of operators and swizzles
         if name == "mul":

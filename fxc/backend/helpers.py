@@ -102,6 +102,11 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
                 + (" + ".join(f"p[{k}]" for k in range(int(t[-1]))) if t[-1].isdigit() else "p") + ";\n}"),
         "noise": lambda: ("fxc_noise", f"float fxc_noise({t} x)\n{{\n    return fxc_perlin({_TO_VEC3[t]});\n}}"),
         "perlin": lambda: ("fxc_perlin", _PERLIN),
+        # HLSL evaluates both operands of && and || and both sides of ?: (it never short-circuits);
+        # GLSL does only when they are a function's arguments
+        "and": lambda: ("fxc_and", "bool fxc_and(bool a, bool b)\n{\n    return a && b;\n}"),
+        "or": lambda: ("fxc_or", "bool fxc_or(bool a, bool b)\n{\n    return a || b;\n}"),
+        "choose": lambda: ("fxc_choose", f"{t} fxc_choose(bool c, {t} a, {t} b)\n{{\n    return c ? a : b;\n}}"),
         "splat_matrix": lambda: ("fxc_splat_" + t, f"{t} fxc_splat_{t}(float x)\n{{\n    return {t}("
                          + ", ".join("x" for _ in range(_mat_components(t))) + ");\n}"),
     }
