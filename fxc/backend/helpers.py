@@ -35,7 +35,7 @@ def _matrix_helper(name: str, t: str) -> tuple[str, str] | None:
         body = f"    return {t}(" + ", ".join(f"a[{k}] - b[{k}] * trunc(a[{k}] / b[{k}])" for k in each) + ");"
         return "fxc_fmod", f"{t} fxc_fmod({t} a, {t} b)\n{{\n{body}\n}}"
     if name == "modf":
-        body = f"    return {t}(" + ", ".join(f"modf(x[{k}], ip[{k}])" for k in each) + ");"
+        body = "".join(f"    ip[{k}] = trunc(x[{k}]);\n" for k in each) + "    return x - ip;"  # as the vector one
         return "fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n{body}\n}}"
     if name == "frexp":
         body = f"    {t} m;\n    ivec{rows} ie;\n" + "".join(
@@ -71,7 +71,9 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
                              "        discard;\n}"),
         "sincos": lambda: ("fxc_sincos", f"void fxc_sincos({t} x, out {t} s, out {t} c)\n{{\n    s = sin(x);\n"
                                  "    c = cos(x);\n}"),
-        "modf": lambda: ("fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n    return modf(x, ip);\n}}"),
+        # written out, not GLSL's modf: NVIDIA's driver leaves the integer part 0 when glslang's
+        # SPIR-V passes it the helper's out parameter (the conformance run on an H100, glsl450/spirv)
+        "modf": lambda: ("fxc_modf", f"{t} fxc_modf({t} x, out {t} ip)\n{{\n    ip = trunc(x);\n    return x - ip;\n}}"),
         "frexp": lambda: ("fxc_frexp", f"{t} fxc_frexp({t} x, out {t} e)\n{{\n    {_ivec(t)} ie;\n"
                                f"    {t} m = frexp(x, ie);\n    e = {t}(ie);\n    return m;\n}}"),
         # GLSL 4.00's frexp and bit functions for 330 / ES 3.00, on 32-bit values

@@ -65,5 +65,8 @@ technique ModfIntegerPart < float4 Expected = {-2, 0, 0, 3}; > { pass { PS3(Modf
 float4 ModfScalar() : COLOR { float ip; float f = modf(-7.75 * FmodY.x / 2, ip); return float4(f, ip, f + ip, 0); }
 technique ModfScalar < float4 Expected = {-0.75, -7, -7.75, 0}; > { pass { PS3(ModfScalar); } }
 
+float4 ModfMatrix() : COLOR { float2x2 ip; float2x2 f = modf(float2x2(Mixed), ip); return float4(f[0], ip[1]); }
+technique ModfMatrix < float4 Expected = {-0.5, -0.25, 0, 3}; > { pass { PS3(ModfMatrix); } }
+
 float4 RoundingOnMatrices() : COLOR { float2x2 m = float2x2(Mixed); float2x2 r = floor(m) + frac(m); return float4(r[0], r[1]); }
 technique RoundingOnMatrices < float4 Expected = {-2.5, -0.25, 0.75, 3.5}; > { pass { PS3(RoundingOnMatrices); } }
