@@ -2,7 +2,9 @@
 
 Conventions (DESIGN.md): an HLSL floatRxC is a GLSL matRxC whose column i is HLSL row i, so
 `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M` and `mul(A, B)` is `B * A`; HLSL's `*` on two
-matrices is `matrixCompMult`.  Direct3D's clip space is mapped to GL's at the end of the vertex
+matrices is `matrixCompMult`.  GLSL has no integer or bool matrices: an HLSL intRxC (uint, bool) is
+an array of R row vectors, `ivecC[R]`, so `M[i]` is row i there too; operators on them are small
+helper functions that work row by row (operands are evaluated once).  Direct3D's clip space is mapped to GL's at the end of the vertex
 shader (y flipped, z from [0, w] to [-w, w]); with textures uploaded top row first, texture
 coordinate (0,0) is the top-left texel, render targets are not upside down when sampled, and
 VPOS grows downwards.  Everything GLSL lacks is a helper function written only when used.
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 import math
 import struct
+from dataclasses import dataclass
 
 from ..diagnostics import Diagnostics
 from ..semantic import intrinsics, ir
@@ -56,6 +59,23 @@ def _same_shape(a: T.Type, b: T.Type | None) -> bool:
     if isinstance(a, T.Matrix) and isinstance(b, T.Matrix):
         return (a.rows, a.cols) == (b.rows, b.cols)
     return False
+
+
+def rows_matrix(t: T.Type) -> bool:
+    """An HLSL matrix that GLSL writes as an array of row vectors (no int / bool matrices)."""
+    return isinstance(t, T.Matrix) and not t.kind.is_float
+
+
+@dataclass(frozen=True)
+class _Text(ir.Expr):
+    """GLSL text standing for a value of a type: a helper's parameter, or one row of it."""
+
+    text: str
+
+
+OP_NAMES = {"+": "add", "-": "sub", "*": "mul", "/": "div", "%": "mod", "<": "lt", ">": "gt", "<=": "le",
+            ">=": "ge", "==": "eq", "!=": "ne", "&&": "and", "||": "or", "&": "band", "|": "bor",
+            "^": "bxor", "<<": "shl", ">>": "shr", "!": "not", "~": "bnot"}
 
 
 class Unsupported(Exception):
@@ -125,12 +145,16 @@ class Emitter:
             if t.rows == 1 or t.cols == 1:
                 raise Unsupported(f"'{t}' matrices with one row or column are not supported by the GLSL back end")
             if not t.kind.is_float:
-                raise Unsupported(f"'{t}': GLSL has no integer or bool matrices")
+                return f"{self.type(T.Vector(t.kind, t.cols))}[{t.rows}]"
             prefix = "dmat" if self.scalar(t.kind) == "double" else "mat"
             return f"{prefix}{t.rows}" if t.rows == t.cols else f"{prefix}{t.rows}x{t.cols}"
         if isinstance(t, T.Struct):
             return glsl_name(t.name) if t.name else f"fxc_struct{t.uid}"
         if isinstance(t, T.Array):
+            if rows_matrix(t.element):
+                raise Unsupported(f"arrays of '{t.element}' are not supported by the GLSL back end: an integer "
+                                  f"or bool matrix is an array of rows there, and GLSL {self.d.name} has no "
+                                  f"arrays of arrays")
             return self.type(t.element) + f"[{t.size}]"
         if isinstance(t, T.Void):
             return "void"
@@ -194,6 +218,9 @@ class Emitter:
             if len(set(comps)) == 1:
                 return f"{self.type(t)}({comps[0]})"
             return f"{self.type(t)}({', '.join(comps)})"
+        if rows_matrix(t):
+            row = T.Vector(t.kind, t.cols)
+            return f"{self.type(t)}({', '.join(self.literal(r, row, constant) for r in value)})"
         if isinstance(t, T.Matrix):
             comps = [self.literal(c, T.Scalar(t.kind), constant) for row in value for c in row]
             return f"{self.type(t)}({', '.join(comps)})"
@@ -233,6 +260,8 @@ class Emitter:
         return f"{self.expr(e.base, POSTFIX)}.{glsl_name(e.field)}", POSTFIX
 
     def e_Unary(self, e: ir.Unary):
+        if rows_matrix(e.type) or rows_matrix(e.operand.type):
+            return self.rows_unary(e)
         if e.op == "!" and not isinstance(e.type, T.Scalar) and not T.is_scalarish(e.type):
             return f"not({self.expr(e.operand, ASSIGN)})", PRIMARY
         operand = self.expr(e.operand, UNARY)
@@ -242,10 +271,10 @@ class Emitter:
 
     def e_Binary(self, e: ir.Binary):
         op, lt = e.op, e.left.type
+        if rows_matrix(e.type) or rows_matrix(lt):   # (comparing float matrices gives a bool matrix)
+            return self.rows_binary(e)
         vector = isinstance(lt, (T.Vector, T.Matrix)) and not T.is_scalarish(lt)
         if op in VECTOR_COMPARE and vector:
-            if isinstance(lt, T.Matrix):
-                raise Unsupported("comparing matrices is not supported by the GLSL back end", e.span)
             return f"{VECTOR_COMPARE[op]}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
         if op in ("&&", "||") and vector:
             u = f"uvec{lt.size}"
@@ -267,6 +296,8 @@ class Emitter:
         return f"{self.expr(e.left, prec)} {op} {self.expr(e.right, prec + 1)}", prec
 
     def e_Assign(self, e: ir.Assign):
+        if isinstance(e.target, ir.MatrixSwizzle) and len(e.target.elements) > 1:
+            return self.matrix_swizzle_write(e), PRIMARY
         target = self.lvalue(e.target)
         if e.op == "=":
             return f"{target} = {self.expr(e.value, ASSIGN)}", ASSIGN
@@ -277,27 +308,48 @@ class Emitter:
         special = (op in ("/", "%") and kind is not None and kind.is_int and kind not in T.UNSIGNED_KINDS) \
             or (op == "%" and kind is not None and kind.is_float) \
             or (op == "*" and isinstance(tt, T.Matrix) and isinstance(value_t, T.Matrix)) \
-            or (value_t != tt)
+            or (value_t != tt) or rows_matrix(tt)
         if special:
-            combined = ir.Binary(value_t if value_t != tt else tt, op,
-                                 e.target if value_t == tt else ir.Convert(value_t, e.target), e.value)
-            rhs = self.expr(combined, ASSIGN)
-            if value_t != tt:
-                rhs = self.convert_text(self.expr(combined, POSTFIX), value_t, tt)
-            return f"{target} = {rhs}", ASSIGN
+            return f"{target} = {self.compound_value(e)}", ASSIGN
         return f"{target} {e.op} {self.expr(e.value, ASSIGN)}", ASSIGN
+
+    def compound_value(self, e: ir.Assign) -> str:
+        """`target op value` of a compound assignment, in the target's type (as an argument)."""
+        op, tt, value_t = e.op[:-1], e.target.type, e.value.type
+        combined = ir.Binary(value_t if value_t != tt else tt, op,
+                             e.target if value_t == tt else ir.Convert(value_t, e.target), e.value)
+        if value_t != tt:
+            return self.convert_text(self.expr(combined, POSTFIX), value_t, tt)
+        return self.expr(combined, ASSIGN)
+
+    def matrix_swizzle_write(self, e: ir.Assign) -> str:
+        """`m._m00_m11 = v` (or `op=`): GLSL cannot write through one expression to several matrix
+        elements, so a helper takes the matrix inout and writes the elements in order; it returns
+        the value, as the HLSL assignment does.  The checker refused repeated elements."""
+        t = e.target
+        mt, vt = self.type(t.base.type), self.type(t.type)
+        name = "fxc_set_" + "_".join(f"m{r}{c}" for r, c in t.elements)
+        sig = f"{vt} {name}(inout {mt} m, {vt} v)"
+        body = "".join(f"    m[{r}][{c}] = v.{SWIZZLE[k]};\n" for k, (r, c) in enumerate(t.elements))
+        self.helpers.setdefault(("set", sig), f"{sig}\n{{\n{body}    return v;\n}}")
+        value = self.expr(e.value, ASSIGN) if e.op == "=" else self.compound_value(e)
+        return f"{name}({self.expr(t.base, ASSIGN)}, {value})"
 
     def lvalue(self, e: ir.Expr) -> str:
         if isinstance(e, ir.Swizzle) and (isinstance(e.base.type, T.Scalar) or T.is_scalarish(e.base.type)):
             return self.lvalue(e.base)
         if isinstance(e, ir.MatrixSwizzle):
             if len(e.elements) != 1:
-                raise Unsupported("writing several matrix elements through one swizzle is not supported", e.span)
+                raise Unsupported("'++' and '--' on several matrix elements at once are not supported by the "
+                                  "GLSL back end; write 'm._m00_m11 += 1'", e.span)
             r, c = e.elements[0]
             return f"{self.expr(e.base, POSTFIX)}[{r}][{c}]"
         return self.expr(e, UNARY)
 
     def e_IncDec(self, e: ir.IncDec):
+        if rows_matrix(e.target.type):
+            raise Unsupported(f"'{e.op}' on a whole '{e.target.type}' is not supported by the GLSL back end; "
+                              f"write '{e.op[0]}= 1'", e.span)
         target = self.lvalue(e.target)
         return (f"{e.op}{target}", UNARY) if e.prefix else (f"{target}{e.op}", POSTFIX)
 
@@ -343,6 +395,8 @@ class Emitter:
                               operand.span if operand is not None else None)
         if isinstance(src, (T.Texture, T.Sampler)) or isinstance(dst, (T.Texture, T.Sampler)):
             return text
+        if rows_matrix(src) or rows_matrix(dst):
+            return self.rows_convert(arg, src, dst, operand)
         if isinstance(src, (T.Struct, T.Array)):  # (float4)s: s's leading components, in order
             comps = self.flat_components(text, src)[:T.components(dst)]
             kind = T.Scalar(T.kind_of(dst))
@@ -391,6 +445,8 @@ class Emitter:
         if isinstance(t, (T.Scalar, T.Vector, T.Matrix)):
             if isinstance(t, T.Scalar):
                 return self.convert_text(self.expr(e.args[0], POSTFIX), e.args[0].type, t), PRIMARY
+            if rows_matrix(t):
+                return self.rows_construct(e), PRIMARY
             if isinstance(t, T.Matrix) and any(isinstance(a.type, T.Matrix) for a in e.args) and len(e.args) > 1:
                 raise Unsupported("building a matrix from a matrix and other values is not supported", e.span)
             return f"{self.type(t)}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
@@ -455,7 +511,12 @@ class Emitter:
 
     def out_argument(self, x: ir.Expr) -> None:
         """An out / inout argument must stay a GLSL l-value: one converted to another GLSL type
-        (HLSL converts it in and back out, with a truncation warning) is not supported."""
+        (HLSL converts it in and back out, with a truncation warning) is not supported, nor is a
+        swizzle of several matrix elements (no GLSL l-value names them)."""
+        if isinstance(x, ir.MatrixSwizzle) and len(x.elements) > 1:
+            raise Unsupported("a swizzle of several matrix elements as an out or inout argument is not supported "
+                              "by the GLSL back end; pass a temporary variable and assign it to the swizzle "
+                              "after the call", x.span)
         if isinstance(x, ir.Convert) and T.is_flat_numeric(x.type) and T.is_flat_numeric(x.operand.type) \
                 and self.type(x.type) != self.type(x.operand.type):
             raise Unsupported(f"an out or inout argument of type '{x.operand.type}' for a parameter of type "
@@ -478,7 +539,7 @@ class Emitter:
         a = [self.expr(x, ASSIGN) for x in args]      # as call arguments
         p = [self.expr(x, POSTFIX) for x in args]     # as operands of operators and swizzles
         if name == "mul":
-            return self.mul(args, p)
+            return self.mul(args, p, e)
         if name.startswith("tex"):
             return self.tex(name, args, a, p, e)
         template = intrinsics.GLSL.get(name)
@@ -486,8 +547,15 @@ class Emitter:
             raise Unsupported(f"'{name}' is not supported by the GLSL back end", e.span)
         if name == "abs" and T.kind_of(e.type) in T.UNSIGNED_KINDS:
             return p[0]   # GLSL has no abs(uint): an unsigned value is its own absolute value
+        componentwise = any(spec.endswith(":A") for _, spec in e.resolved.intrinsic.generics)
+        if rows_matrix(e.type) or any(rows_matrix(x.type) for x in args):
+            if name == "transpose":
+                return self.rows_transpose(args[0], e)
+            if not (componentwise and isinstance(e.type, T.Matrix) or name in ("all", "any")):
+                bad = next((x.type for x in args if rows_matrix(x.type)), e.type)
+                raise Unsupported(f"'{name}' on '{bad}' is not supported by the GLSL back end (GLSL has no "
+                                  f"integer or bool matrices; fxc writes them as arrays of rows)", e.span)
         if not template.startswith("@"):
-            componentwise = any(spec.endswith(":A") for _, spec in e.resolved.intrinsic.generics)
             if componentwise and isinstance(e.type, T.Matrix) and any(isinstance(x.type, T.Matrix) for x in args):
                 # GLSL's built-ins take vectors: apply the template row by row (GLSL column by column)
                 rows = []
@@ -582,8 +650,10 @@ class Emitter:
         if feature:
             self.extensions.add(feature)
 
-    def mul(self, args, a) -> str:
+    def mul(self, args, a, e) -> str:
         at, bt = args[0].type, args[1].type
+        if rows_matrix(at) or rows_matrix(bt):
+            return self.rows_mul(args, e)
         if T.is_scalarish(at) or T.is_scalarish(bt):
             return f"({a[0]} * {a[1]})"
         if isinstance(at, T.Vector) and isinstance(bt, T.Vector):
@@ -681,6 +751,119 @@ class Emitter:
             self.need(self.d.texture_gather, e, "textureGather")
             return f"textureGather({s}, {rest[0]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    # ------------------------------------------------------------------ integer and bool matrices
+
+    def rows_helper(self, name: str, result: T.Type, params: list[T.Type], value: str) -> str:
+        """A helper `result name(p0, p1, ...) { return value; }` on arrays of rows; GLSL tells its
+        overloads apart by their parameter types, so name says what it does and not on what."""
+        args = ", ".join(f"{self.type(t)} p{k}" for k, t in enumerate(params))
+        sig = f"{self.type(result)} {name}({args})"
+        self.helpers.setdefault(("rows", sig), f"{sig}\n{{\n    return {value};\n}}")
+        return name
+
+    @staticmethod
+    def _row_type(t: T.Type) -> T.Type:
+        return T.Vector(t.kind, t.cols) if isinstance(t, T.Matrix) else t
+
+    def rows_unary(self, e: ir.Unary):
+        ot, rt = e.operand.type, e.type
+        rows = [self.expr(ir.Unary(self._row_type(rt), e.op, _Text(self._row_type(ot), f"p0[{k}]")), ASSIGN)
+                for k in range(rt.rows)]
+        name = self.rows_helper(f"fxc_{OP_NAMES[e.op]}", rt, [ot], f"{self.type(rt)}({', '.join(rows)})")
+        return f"{name}({self.expr(e.operand, ASSIGN)})", PRIMARY
+
+    def rows_binary(self, e: ir.Binary):
+        """Each row is the vector operation on the operands' rows (the checker converted both
+        operands to one shape): C division and remainder, comparisons, logic all as on vectors."""
+        lt, rt, res = e.left.type, e.right.type, e.type
+        rows = [self.expr(ir.Binary(self._row_type(res), e.op, _Text(self._row_type(lt), f"p0[{k}]"),
+                                    _Text(self._row_type(rt), f"p1[{k}]")), ASSIGN) for k in range(res.rows)]
+        name = self.rows_helper(f"fxc_{OP_NAMES[e.op]}", res, [lt, rt], f"{self.type(res)}({', '.join(rows)})")
+        return f"{name}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+
+    def rows_convert(self, arg: str, src: T.Type, dst: T.Type, operand: ir.Expr | None) -> str:
+        """To or from an array of rows: a matrix row by row (truncated to the top-left corner),
+        a scalar splatted, a vector of as many components in row order."""
+        def refuse():
+            return Unsupported(f"converting '{src}' to '{dst}' is not supported by the GLSL back end",
+                               operand.span if operand is not None else None)
+        if not (T.is_numeric(src) and T.is_numeric(dst)):
+            raise refuse()
+        if isinstance(dst, T.Matrix):
+            rt = T.Vector(dst.kind, dst.cols)
+            if isinstance(src, T.Matrix) and not T.is_scalarish(src):
+                rows = [self.convert_text(f"p0[{k}]", T.Vector(src.kind, src.cols), rt) for k in range(dst.rows)]
+            elif T.is_scalarish(src):
+                rows = [f"{self.type(rt)}({'p0[0][0]' if isinstance(src, T.Matrix) else 'p0'})"] * dst.rows
+            elif isinstance(src, T.Vector) and src.size == T.components(dst):
+                rows = [f"{self.type(rt)}(p0.{SWIZZLE[k * dst.cols:(k + 1) * dst.cols]})" for k in range(dst.rows)]
+            else:
+                raise refuse()
+            value = f"{self.type(dst)}({', '.join(rows)})"
+        elif isinstance(dst, T.Scalar) or T.is_scalarish(dst):
+            value = f"{self.type(dst)}(p0[0][0])"
+        elif isinstance(dst, T.Vector) and dst.size == T.components(src):
+            value = f"{self.type(dst)}({', '.join(f'p0[{k}]' for k in range(src.rows))})"
+        else:
+            raise refuse()
+        return f"{self.rows_helper(f'fxc_to_{dst}', dst, [src], value)}({arg})"
+
+    def rows_construct(self, e: ir.Construct) -> str:
+        """`int2x2(7, -3, v)`: rows grouped in place when no argument spans two rows, else a
+        helper that takes the arguments and regroups their components."""
+        t = e.type
+        rt = self.type(T.Vector(t.kind, t.cols))
+        rows, current, filled = [], [], 0
+        for x in e.args:
+            n = T.components(x.type)
+            if not isinstance(x.type, (T.Scalar, T.Vector)) or filled + n > t.cols:
+                break
+            current.append(self.expr(x, ASSIGN))
+            filled += n
+            if filled == t.cols:
+                rows.append(f"{rt}({', '.join(current)})")
+                current, filled = [], 0
+        else:
+            if len(rows) == t.rows and not current:
+                return f"{self.type(t)}({', '.join(rows)})"
+        comps = [c for k, x in enumerate(e.args) for c, _ in self.flat_components(f"p{k}", x.type)]
+        if len(comps) != t.rows * t.cols:
+            raise Unsupported(f"'{t}' is built from {len(comps)} components here, not {t.rows * t.cols}", e.span)
+        value = f"{self.type(t)}(" + ", ".join(
+            f"{rt}({', '.join(comps[k * t.cols:(k + 1) * t.cols])})" for k in range(t.rows)) + ")"
+        name = self.rows_helper(f"fxc_make_{t}", t, [x.type for x in e.args], value)
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in e.args)})"
+
+    def rows_mul(self, args, e) -> str:
+        """mul on integer matrices, as sums of products (HLSL's row-vector convention)."""
+        at, bt, ret = args[0].type, args[1].type, e.type
+        if T.is_scalarish(at) or T.is_scalarish(bt):
+            m = bt if T.is_scalarish(at) else at
+            rows = [f"p0 * p1[{k}]" if m is bt else f"p0[{k}] * p1" for k in range(m.rows)]
+            value = f"{self.type(m)}({', '.join(rows)})"
+        elif isinstance(at, T.Vector):   # a row vector: the sum of the matrix's rows, weighted
+            value = " + ".join(f"p0.{SWIZZLE[k]} * p1[{k}]" for k in range(bt.rows))
+        elif isinstance(bt, T.Vector):   # a column vector: one dot product per row
+            value = f"{self.type(ret)}(" + ", ".join(
+                " + ".join(f"p0[{i}].{SWIZZLE[k]} * p1.{SWIZZLE[k]}" for k in range(at.cols))
+                for i in range(at.rows)) + ")"
+        else:
+            value = f"{self.type(ret)}(" + ", ".join(
+                " + ".join(f"p0[{i}].{SWIZZLE[k]} * p1[{k}]" for k in range(at.cols))
+                for i in range(at.rows)) + ")"
+        name = self.rows_helper("fxc_mul", ret, [at, bt], value)
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in args)})"
+
+    def rows_transpose(self, x: ir.Expr, e) -> str:
+        t, ret = x.type, e.type
+        rt = self.type(T.Vector(ret.kind, ret.cols))
+        value = f"{self.type(ret)}(" + ", ".join(
+            f"{rt}({', '.join(f'p0[{r}].{SWIZZLE[c]}' for r in range(t.rows))})" for c in range(t.cols)) + ")"
+        return f"{self.rows_helper('fxc_transpose', ret, [t], value)}({self.expr(x, ASSIGN)})"
+
+    def e__Text(self, e: _Text):
+        return e.text, PRIMARY
 
     # ------------------------------------------------------------------ statements
 

@@ -58,8 +58,19 @@ float4 WriteRow() : COLOR { float2x3 m = M23; m[0] = float3(7, 8, 9); m[1].z = 0
 technique WriteRow < float4 Expected = {7, 9, 5, 0}; > { pass { PS3(WriteRow); } }
 
 float4 WriteMatrixSwizzle() : COLOR { float3x3 m = M33; m._m00_m11_m22 = float3(-1, -2, -3); return float4(m[0].x, m[1].y, m[2].z, m[0].z); }
-technique WriteMatrixSwizzle < string XFail = "fxc rejects writing several matrix elements through one swizzle (m._m00_m11_m22 = ...)";
-    float4 Expected = {-1, -2, -3, 1}; > { pass { PS3(WriteMatrixSwizzle); } }
+technique WriteMatrixSwizzle < float4 Expected = {-1, -2, -3, 1}; > { pass { PS3(WriteMatrixSwizzle); } }
+
+float4 WriteOneBasedSwizzle() : COLOR { float2x3 m = M23; m._23_11 = float2(-6, -1) * One; return float4(m[0].xz, m[1].yz); }
+technique WriteOneBasedSwizzle < float4 Expected = {-1, 3, 5, -6}; > { pass { PS3(WriteOneBasedSwizzle); } }
+
+float4 CompoundMatrixSwizzle() : COLOR { float2x2 m = A22; m._m00_m01 += float2(10, 20); m._m11_m10 *= 2 * One; return float4(m[0], m[1]); }
+technique CompoundMatrixSwizzle < float4 Expected = {11, 22, 6, 8}; > { pass { PS3(CompoundMatrixSwizzle); } }
+
+float4 MatrixSwizzleAssignmentValue() : COLOR { float2x2 m = A22; float2 r = (m._m01_m10 = float2(7, 8) * One); return float4(r.y, m[0].y, m[1].x, m[1].y); }
+technique MatrixSwizzleAssignmentValue < float4 Expected = {8, 7, 8, 4}; > { pass { PS3(MatrixSwizzleAssignmentValue); } }
+
+float4 MatrixSwizzleWriteInArray() : COLOR { float2x2 a[2] = {A22, A22}; int k = (int)One; a[k]._m10_m01 = float2(-3, -2); return float4(a[0][1], a[1][0].y, a[1][1].x); }
+technique MatrixSwizzleWriteInArray < float4 Expected = {3, 4, -2, -3}; > { pass { PS3(MatrixSwizzleWriteInArray); } }
 
 float4 MulRowVectorMatrix() : COLOR { return float4(mul(float2(1, 1) * One, M23), 0); }
 technique MulRowVectorMatrix < float4 Expected = {5, 7, 9, 0}; > { pass { PS3(MulRowVectorMatrix); } }
@@ -107,8 +118,7 @@ float4 MatrixArithmetic() : COLOR { float2x2 c = A22 + 1; c -= A22 / 2; c *= 2; 
 technique MatrixArithmetic < float4 Expected = {3, 4, 5, 6}; > { pass { PS3(MatrixArithmetic); } }
 
 float4 MatrixNegationAndCompare() : COLOR { float2x2 n = -A22; bool2x2 b = A22 > 2; return float4(n[1], b[1]); }
-technique MatrixNegationAndCompare < string XFail = "fxc rejects bool matrices (the result of comparing matrices): GLSL has no bool matrix type, fxc does not lower them";
-    float4 Expected = {-3, -4, 1, 1}; > { pass { PS3(MatrixNegationAndCompare); } }
+technique MatrixNegationAndCompare < float4 Expected = {-3, -4, 1, 1}; > { pass { PS3(MatrixNegationAndCompare); } }
 
 float4 Transpose() : COLOR { float3x2 t = transpose(M23); return float4(t[0], t[2]); }
 technique Transpose < float4 Expected = {1, 4, 3, 6}; > { pass { PS3(Transpose); } }
@@ -127,8 +137,7 @@ float4 MatrixArrayParameter() : COLOR { return float4(Pair[0][1], Pair[1][0]); }
 technique MatrixArrayParameter < float4 Expected = {3, 4, 5, 6}; > { pass { PS3(MatrixArrayParameter); } }
 
 float4 IntMatrix() : SV_Target { int2x2 m = int2x2(7, -3, 2, 5); int2x2 q = m / 2; return float4(q[0], m[1] % 2); }
-technique IntMatrix < string XFail = "fxc rejects int matrices: GLSL has no integer matrix type, fxc does not lower them";
-    float4 Expected = {3, -1, 0, 1}; > { pass { PS4(IntMatrix); } }
+technique IntMatrix < float4 Expected = {3, -1, 0, 1}; > { pass { PS4(IntMatrix); } }
 
 float4 MatrixFromMatrixConstructor() : COLOR { float2x2 m = float2x2(A22); float4 v = (float4)0; v.xy = m[1]; v.zw = mul(m, float2(1, 0)); return v; }
 technique MatrixFromMatrixConstructor < float4 Expected = {3, 4, 1, 3}; > { pass { PS3(MatrixFromMatrixConstructor); } }
