@@ -12,6 +12,7 @@ VPOS grows downwards.  Everything GLSL lacks is a helper function written only w
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import struct
 from dataclasses import dataclass
@@ -153,8 +154,8 @@ class Emitter:
         if isinstance(t, T.Array):
             if rows_matrix(t.element):
                 raise Unsupported(f"arrays of '{t.element}' are not supported by the GLSL back end: an integer "
-                                  f"or bool matrix is an array of rows there, and GLSL {self.d.name} has no "
-                                  f"arrays of arrays")
+                                  "or bool matrix is an array of rows there, and fxc does not write arrays of "
+                                  "arrays (GLSL 4.30, ES 3.10); use an array of row vectors")
             return self.type(t.element) + f"[{t.size}]"
         if isinstance(t, T.Void):
             return "void"
@@ -162,12 +163,20 @@ class Emitter:
             return {None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D", "cube": "samplerCube"}[t.dim]
         raise Unsupported(f"'{t}' values cannot be used here in GLSL")
 
-    def decl(self, t: T.Type, name: str) -> str:
-        """A declaration `T name[N]` (GLSL puts array sizes after the name)."""
+    def decl(self, t: T.Type, name: str, span=None) -> str:
+        """A declaration `T name[N]` (GLSL puts array sizes after the name); span locates a type
+        GLSL cannot spell."""
+        if span is not None:
+            try:
+                return self.decl(t, name)
+            except Unsupported as u:
+                raise Unsupported(u.message, u.span or span) from None
         dims = ""
         while isinstance(t, T.Array):
             dims += f"[{t.size}]"
             t = t.element
+        if dims and rows_matrix(t):
+            self.type(T.Array(t, None))   # refused there: no arrays of arrays
         prec = "mediump " if self.d.es and isinstance(t, T.Numeric) and t.kind in (
             Kind.HALF, Kind.MIN16FLOAT, Kind.MIN10FLOAT) else ""
         return f"{prec}{self.type(t)} {name}{dims}"
@@ -355,6 +364,8 @@ class Emitter:
 
     def e_Conditional(self, e: ir.Conditional):
         ct = e.cond.type
+        if isinstance(ct, T.Matrix) and not T.is_scalarish(ct):
+            return self.rows_conditional(e)
         if isinstance(ct, T.Scalar) or T.is_scalarish(ct):
             return (f"{self.expr(e.cond, LOGOR)} ? {self.expr(e.then, ASSIGN)} : "
                     f"{self.expr(e.otherwise, ASSIGN)}"), COND
@@ -514,9 +525,9 @@ class Emitter:
         (HLSL converts it in and back out, with a truncation warning) is not supported, nor is a
         swizzle of several matrix elements (no GLSL l-value names them)."""
         if isinstance(x, ir.MatrixSwizzle) and len(x.elements) > 1:
-            raise Unsupported("a swizzle of several matrix elements as an out or inout argument is not supported "
-                              "by the GLSL back end; pass a temporary variable and assign it to the swizzle "
-                              "after the call", x.span)
+            raise Unsupported("a swizzle of several matrix elements as an out or inout argument is supported by "
+                              "the GLSL back end only in a call that is a statement or a variable's initialiser; "
+                              "pass a temporary variable and assign it to the swizzle after the call", x.span)
         if isinstance(x, ir.Convert) and T.is_flat_numeric(x.type) and T.is_flat_numeric(x.operand.type) \
                 and self.type(x.type) != self.type(x.operand.type):
             raise Unsupported(f"an out or inout argument of type '{x.operand.type}' for a parameter of type "
@@ -782,6 +793,15 @@ class Emitter:
         name = self.rows_helper(f"fxc_{OP_NAMES[e.op]}", res, [lt, rt], f"{self.type(res)}({', '.join(rows)})")
         return f"{name}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
 
+    def rows_conditional(self, e: ir.Conditional):
+        """`c ? a : b` with a matrix condition: component-wise, row by row (both sides evaluated)."""
+        ct, rt = e.cond.type, e.type
+        rows = [self.expr(ir.Conditional(self._row_type(rt), _Text(self._row_type(ct), f"p0[{k}]"),
+                                         _Text(self._row_type(rt), f"p1[{k}]"), _Text(self._row_type(rt), f"p2[{k}]")),
+                          ASSIGN) for k in range(rt.rows)]
+        name = self.rows_helper("fxc_select", rt, [ct, rt, rt], f"{self.type(rt)}({', '.join(rows)})")
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in (e.cond, e.then, e.otherwise))})", PRIMARY
+
     def rows_convert(self, arg: str, src: T.Type, dst: T.Type, operand: ir.Expr | None) -> str:
         """To or from an array of rows: a matrix row by row (truncated to the top-left corner),
         a scalar splatted, a vector of as many components in row order."""
@@ -892,14 +912,49 @@ class Emitter:
             self.depth -= 1
 
     def s_Local(self, s: ir.Local):
-        d = self.decl(s.var.type, self.var_name(s.var))
+        d = self.decl(s.var.type, self.var_name(s.var), s.var.span or s.span)
         if s.init is None:
             self.line(d + ";")
         else:
-            self.line(f"{d} = {self.expr(s.init, ASSIGN)};")
+            init, after = self.swizzle_out_arguments(s.init)
+            self.line(f"{d} = {self.expr(init, ASSIGN)};")
+            self.lines += after
 
     def s_ExprStmt(self, s: ir.ExprStmt):
-        self.line(self.expr(s.expr) + ";")
+        expr, after = self.swizzle_out_arguments(s.expr)
+        self.line(self.expr(expr) + ";")
+        self.lines += after
+
+    def swizzle_out_arguments(self, e: ir.Expr) -> tuple[ir.Expr, list[str]]:
+        """A call (a statement, or a variable's initialiser) with `m._m00_m11` as an out or inout
+        argument: GLSL has no l-value for several matrix elements, so the argument is a temporary,
+        read from the elements before the call (inout) and written back to them after it, in
+        order, as HLSL copies out parameters.  Returns the call and the lines that follow it."""
+        if isinstance(e, ir.Call):
+            directions = [p.direction for p in e.func.params]
+        elif isinstance(e, ir.IntrinsicCall) and e.resolved is not None:
+            directions = list(e.resolved.directions)
+        else:
+            return e, []
+        args, after = list(e.args), []
+        for k, (x, direction) in enumerate(zip(e.args, directions)):
+            if direction == "in" or not isinstance(x, ir.MatrixSwizzle) or len(x.elements) == 1:
+                continue
+            if any(isinstance(n, (ir.Assign, ir.IncDec, ir.Call, ir.IntrinsicCall, ir.MethodCall))
+                   for n in ir.walk(x.base)):
+                raise Unsupported("a swizzle of several matrix elements as an out or inout argument needs a "
+                                  "matrix expression without side effects (it is read and written apart)", x.span)
+            self.temp += 1
+            name = f"fxc_arg{self.temp}"
+            init = f" = {self.expr(x, ASSIGN)}" if direction == "inout" else ""
+            self.line(f"{self.decl(x.type, name)}{init};")
+            base = self.expr(x.base, POSTFIX)
+            after += ["    " * self.depth + f"{base}[{r}][{c}] = {name}.{SWIZZLE[j]};"
+                      for j, (r, c) in enumerate(x.elements)]
+            args[k] = _Text(x.type, name)
+        if not after:
+            return e, []
+        return dataclasses.replace(e, args=tuple(args)), after
 
     def s_If(self, s: ir.If):
         self.line(f"if ({self.expr(s.cond)})")
@@ -959,7 +1014,7 @@ class Emitter:
         q = "" if p.direction == "in" else p.direction + " "
         if isinstance(p.type, T.Sampler) and p.type.dim is None:
             return f"{q}{self.generic_sampler_type(p, fn)} {self.var_name(p)}"
-        return q + self.decl(p.type, self.var_name(p))
+        return q + self.decl(p.type, self.var_name(p), p.span)
 
     def generic_sampler_type(self, p: ir.Variable, fn: ir.Function) -> str:
         for n in ir.walk(fn.body):

@@ -41,9 +41,9 @@ class StageWriter(Emitter):
             value = self.literal(g.value, g.var.type, constant=True) if g.value is not None else None
             if value is None:
                 raise Unsupported(f"constant '{g.var.name}' has no constant value", g.var.span)
-            out.append(f"const {self.decl(g.var.type, self.names[g.var.uid])} = {value};")
+            out.append(f"const {self.decl(g.var.type, self.names[g.var.uid], g.var.span)} = {value};")
         for g in p.statics:
-            out.append(f"{self.decl(g.var.type, self.names[g.var.uid])};")
+            out.append(f"{self.decl(g.var.type, self.names[g.var.uid], g.var.span)};")
         if p.consts or p.statics:
             out.append("")
         for code in self.helpers.values():
@@ -74,10 +74,10 @@ class StageWriter(Emitter):
         if self.d.uniform_block and numeric:
             out.append("layout(std140, set = 0, binding = 0) uniform fxc_Parameters")
             out.append("{")
-            out += [f"    {self.decl(g.type, self.names[g.uid])};" for g in numeric]
+            out += [f"    {self.decl(g.type, self.names[g.uid], g.span)};" for g in numeric]
             out.append("};")
         else:
-            out += [f"uniform {self.decl(g.type, self.names[g.uid])};" for g in numeric]
+            out += [f"uniform {self.decl(g.type, self.names[g.uid], g.span)};" for g in numeric]
         for b in p.samplers.values():
             if self.d.es and "1D" in b.glsl_type:
                 raise Unsupported(f"{self.d.name} has no 1D textures (sampler '{b.name}')")

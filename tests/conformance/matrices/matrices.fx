@@ -72,6 +72,14 @@ technique MatrixSwizzleAssignmentValue < float4 Expected = {8, 7, 8, 4}; > { pas
 float4 MatrixSwizzleWriteInArray() : COLOR { float2x2 a[2] = {A22, A22}; int k = (int)One; a[k]._m10_m01 = float2(-3, -2); return float4(a[0][1], a[1][0].y, a[1][1].x); }
 technique MatrixSwizzleWriteInArray < float4 Expected = {3, 4, -2, -3}; > { pass { PS3(MatrixSwizzleWriteInArray); } }
 
+void FillPair(out float2 r) { r = float2(7, 8); }
+float ScalePair(inout float2 r) { r *= 10; return r.x + r.y; }
+float4 MatrixSwizzleOutArgument() : COLOR { float2x2 m = A22 * One; FillPair(m._m01_m10); float s = ScalePair(m._11_22); return float4(m[0], m[1].y, s); }
+technique MatrixSwizzleOutArgument < float4 Expected = {10, 7, 40, 50}; > { pass { PS3(MatrixSwizzleOutArgument); } }
+
+float4 MatrixSwizzleIntrinsicOut() : COLOR { float3x3 m = M33; sincos(float2(0, 0) * One, m._m00_m11, m._m01_m10); return float4(m[0].xy, m[1].xy); }
+technique MatrixSwizzleIntrinsicOut < float4 Expected = {0, 1, 1, 0}; > { pass { PS3(MatrixSwizzleIntrinsicOut); } }
+
 float4 MulRowVectorMatrix() : COLOR { return float4(mul(float2(1, 1) * One, M23), 0); }
 technique MulRowVectorMatrix < float4 Expected = {5, 7, 9, 0}; > { pass { PS3(MulRowVectorMatrix); } }
 
