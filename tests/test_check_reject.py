@@ -248,9 +248,22 @@ CASES = [
      '                                                       ^~~~\n'),
     ('matrix_swizzle_repeated_write',
      'float f() { float4x4 m = 0; m._m00_m00 = 1; return m._m00; }',
-     't.fx:1:29: error: assignment: a swizzle that repeats a component cannot be written [bad-lvalue]\n'
+     't.fx:1:29: error: assignment: a matrix swizzle that names element _m00 (row 0, column 0) twice cannot be '
+     'written [bad-lvalue]\n'
      'float f() { float4x4 m = 0; m._m00_m00 = 1; return m._m00; }\n'
      '                            ^~~~~~~~~~\n'),
+    ('matrix_swizzle_repeated_compound_one_based',
+     'float f() { float2x2 m = 0; m._11_22_11 += float3(1, 2, 3); return m._m00; }',
+     't.fx:1:29: error: assignment: a matrix swizzle that names element _m00 (row 0, column 0) twice cannot be '
+     'written [bad-lvalue]\n'
+     'float f() { float2x2 m = 0; m._11_22_11 += float3(1, 2, 3); return m._m00; }\n'
+     '                            ^~~~~~~~~~~\n'),
+    ('matrix_swizzle_repeated_out',
+     'void g(out int2 r) { r = 0; } void f() { int2x2 m; g(m._m01_m01); }',
+     "t.fx:1:54: error: 'out' argument 'r': a matrix swizzle that names element _m01 (row 0, column 1) twice "
+     'cannot be written [bad-lvalue]\n'
+     'void g(out int2 r) { r = 0; } void f() { int2x2 m; g(m._m01_m01); }\n'
+     '                                                     ^~~~~~~~~~\n'),
     ('matrix_swizzle_out_of_range',
      'float f(float3x3 m) { return m._m33; }',
      "t.fx:1:30: error: invalid matrix swizzle '_m33' on 'float3x3': element '_m33' is outside a 3x3 matrix [bad-swizzle]\n"

@@ -921,7 +921,11 @@ class Checker:
                 repeated = repeated or len(set(root.components)) != len(root.components)
                 root = root.base
             elif isinstance(root, ir.MatrixSwizzle):
-                repeated = repeated or len(set(root.elements)) != len(root.elements)
+                twice = next((rc for k, rc in enumerate(root.elements) if rc in root.elements[:k]), None)
+                if twice is not None and not repeated:
+                    self.error("bad-lvalue", f"{what}: a matrix swizzle that names element _m{twice[0]}{twice[1]} "
+                               f"(row {twice[0]}, column {twice[1]}) twice cannot be written", span)
+                    return False
                 root = root.base
             elif isinstance(root, (ir.Index, ir.FieldRef)):
                 root = root.base
