@@ -170,6 +170,8 @@ def test_int_and_bool_matrices_are_arrays_of_rows(tmp_path, target):
      "a swizzle of several matrix elements as an out or inout argument is supported by the GLSL back end "
      "only in a call that is a statement", "m._m00_m11"),
     ("float2x2 m = 0; m._m00_m11++; return m[0].xyxy;", "'++' and '--' on several matrix elements", "m._m00_m11"),
+    ("float2x2 a[2] = (float2x2[2])0; int i = 0; a[i++]._m00_m11 += 1; return a[0][0].xyxy;",
+     "'+=' on several matrix elements needs a matrix expression without side effects", "a[i++]._m00_m11"),
 ])
 def test_matrix_constructs_the_glsl_back_end_refuses_are_located(body, message, caret):
     src = f"void G(out float2 r) {{ r = 1; }}\nfloat4 P() : SV_Target {{ {body} }}\n" \

@@ -336,6 +336,9 @@ class Emitter:
         elements, so a helper takes the matrix inout and writes the elements in order; it returns
         the value, as the HLSL assignment does.  The checker refused repeated elements."""
         t = e.target
+        if e.op != "=" and self.has_side_effects(t.base):
+            raise Unsupported(f"'{e.op}' on several matrix elements needs a matrix expression without side effects "
+                              "(it is read and written apart)", t.span)
         mt, vt = self.type(t.base.type), self.type(t.type)
         name = "fxc_set_" + "_".join(f"m{r}{c}" for r, c in t.elements)
         sig = f"{vt} {name}(inout {mt} m, {vt} v)"
@@ -562,7 +565,9 @@ class Emitter:
         if rows_matrix(e.type) or any(rows_matrix(x.type) for x in args):
             if name == "transpose":
                 return self.rows_transpose(args[0], e)
-            if not (componentwise and isinstance(e.type, T.Matrix) or name in ("all", "any")):
+            if componentwise and isinstance(e.type, T.Matrix) and all(d == "in" for d in e.resolved.directions):
+                return self.rows_intrinsic(name, args, e)
+            if name not in ("all", "any"):
                 bad = next((x.type for x in args if rows_matrix(x.type)), e.type)
                 raise Unsupported(f"'{name}' on '{bad}' is not supported by the GLSL back end (GLSL has no "
                                   f"integer or bool matrices; fxc writes them as arrays of rows)", e.span)
@@ -872,8 +877,20 @@ class Emitter:
             value = f"{self.type(ret)}(" + ", ".join(
                 " + ".join(f"p0[{i}].{SWIZZLE[k]} * p1[{k}]" for k in range(at.cols))
                 for i in range(at.rows)) + ")"
-        name = self.rows_helper("fxc_mul", ret, [at, bt], value)
+        name = self.rows_helper("fxc_matmul", ret, [at, bt], value)   # (fxc_mul: the component-wise `*`)
         return f"{name}({', '.join(self.expr(x, ASSIGN) for x in args)})"
+
+    def rows_intrinsic(self, name: str, args, e: ir.IntrinsicCall) -> str:
+        """A component-wise intrinsic on arrays of rows: its vector form on each row, in a helper."""
+        rt = self._row_type(e.type)
+        rows = []
+        for k in range(e.type.rows):
+            row_args = tuple(_Text(self._row_type(x.type), f"p{j}[{k}]") if isinstance(x.type, T.Matrix)
+                             else _Text(x.type, f"p{j}") for j, x in enumerate(args))
+            rows.append(self.intrinsic(name, row_args, dataclasses.replace(e, type=rt, args=row_args)))
+        value = f"{self.type(e.type)}({', '.join(rows)})"
+        helper = self.rows_helper(f"fxc_{name}", e.type, [x.type for x in args], value)
+        return f"{helper}({', '.join(self.expr(x, ASSIGN) for x in args)})"
 
     def rows_transpose(self, x: ir.Expr, e) -> str:
         t, ret = x.type, e.type
@@ -925,6 +942,11 @@ class Emitter:
         self.line(self.expr(expr) + ";")
         self.lines += after
 
+    @staticmethod
+    def has_side_effects(e: ir.Expr) -> bool:
+        """Whether evaluating e twice could differ from once (calls are assumed to write)."""
+        return any(isinstance(n, (ir.Assign, ir.IncDec, ir.Call, ir.IntrinsicCall, ir.MethodCall)) for n in ir.walk(e))
+
     def swizzle_out_arguments(self, e: ir.Expr) -> tuple[ir.Expr, list[str]]:
         """A call (a statement, or a variable's initialiser) with `m._m00_m11` as an out or inout
         argument: GLSL has no l-value for several matrix elements, so the argument is a temporary,
@@ -940,8 +962,7 @@ class Emitter:
         for k, (x, direction) in enumerate(zip(e.args, directions)):
             if direction == "in" or not isinstance(x, ir.MatrixSwizzle) or len(x.elements) == 1:
                 continue
-            if any(isinstance(n, (ir.Assign, ir.IncDec, ir.Call, ir.IntrinsicCall, ir.MethodCall))
-                   for n in ir.walk(x.base)):
+            if self.has_side_effects(x.base):
                 raise Unsupported("a swizzle of several matrix elements as an out or inout argument needs a "
                                   "matrix expression without side effects (it is read and written apart)", x.span)
             self.temp += 1

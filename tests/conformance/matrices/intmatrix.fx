@@ -88,3 +88,12 @@ technique IntMatrixIntrinsics < float4 Expected = {2, 3, 2, 3}; > { pass { PS4(I
 
 float4 IntMatrixDynamicRow() : SV_Target { int r = I; int3x3 m = IM33; return float4(m[r], m[r + 1][r]); }
 technique IntMatrixDynamicRow < float4 Expected = {4, 5, 6, 8}; > { pass { PS4(IntMatrixDynamicRow); } }
+
+float4 IntMulAndProduct() : SV_Target { int2x2 c = mul(IM, IB); int2x2 p = IM * IB; return float4(c[0], p[1]); }
+technique IntMulAndProduct < float4 Expected = {10, -7, -12, 20}; > { pass { PS4(IntMulAndProduct); } }
+
+float4 IntMatrixSignClamp() : SV_Target { int2x2 s = sign(IM); int2x2 c = clamp(IM, -1, 2); return float4(s[0], c[1]); }
+technique IntMatrixSignClamp < float4 Expected = {1, -1, 2, 2}; > { pass { PS4(IntMatrixSignClamp); } }
+
+float4 MatrixBitCasts() : SV_Target { int2x2 b = asint(F22); bool2x2 n = isnan(F22); return float4(asfloat(b)[0], n[1]); }
+technique MatrixBitCasts < float4 Expected = {1.7, -1.7, 0, 0}; > { pass { PS4(MatrixBitCasts); } }

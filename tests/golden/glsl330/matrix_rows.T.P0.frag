@@ -49,7 +49,7 @@ vec2 fxc_set_m00_m11(inout mat2 m, vec2 v)
     return v;
 }
 
-ivec2 fxc_mul(ivec3 p0, ivec2[3] p1)
+ivec2 fxc_matmul(ivec3 p0, ivec2[3] p1)
 {
     return p0.x * p1[0] + p0.y * p1[1] + p0.z * p1[2];
 }
@@ -75,7 +75,7 @@ vec4 PS(vec2 uv)
     Bump(fxc_arg1);
     w[0][1] = fxc_arg1.x;
     w[1][0] = fxc_arg1.y;
-    ivec2 v = fxc_mul(ivec3(1, 2, 3), c);
+    ivec2 v = fxc_matmul(ivec3(1, 2, 3), c);
     return vec4(w[0] + w[1], v) + vec4(any(bvec2(fxc_not(big)[0])) || any(bvec2(fxc_not(big)[1])));
 }
 
