@@ -2,7 +2,9 @@
 
 Conventions (DESIGN.md): an HLSL floatRxC is a GLSL matRxC whose column i is HLSL row i, so
 `mul(v, M)` is `M * v`, `mul(M, v)` is `v * M` and `mul(A, B)` is `B * A`; HLSL's `*` on two
-matrices is `matrixCompMult`.  Direct3D's clip space is mapped to GL's at the end of the vertex
+matrices is `matrixCompMult`.  GLSL has no integer or bool matrices: an HLSL intRxC (uint, bool) is
+an array of R row vectors, `ivecC[R]`, so `M[i]` is row i there too; operators on them are small
+helper functions that work row by row (operands are evaluated once).  Direct3D's clip space is mapped to GL's at the end of the vertex
 shader (y flipped, z from [0, w] to [-w, w]); with textures uploaded top row first, texture
 coordinate (0,0) is the top-left texel, render targets are not upside down when sampled, and
 VPOS grows downwards.  Everything GLSL lacks is a helper function written only when used.
@@ -15,6 +17,7 @@ import math
 import struct
 from dataclasses import replace
 
+from ..dataclass_cache import dataclass
 from ..diagnostics import Diagnostics
 from ..semantic import intrinsics, ir
 from ..semantic import types as T
@@ -58,6 +61,23 @@ def _same_shape(a: T.Type, b: T.Type | None) -> bool:
     if isinstance(a, T.Matrix) and isinstance(b, T.Matrix):
         return (a.rows, a.cols) == (b.rows, b.cols)
     return False
+
+
+def rows_matrix(t: T.Type) -> bool:
+    """An HLSL matrix that GLSL writes as an array of row vectors (no int / bool matrices)."""
+    return isinstance(t, T.Matrix) and not t.kind.is_float
+
+
+@dataclass(frozen=True)
+class _Text(ir.Expr):
+    """GLSL text standing for a value of a type: a helper's parameter, or one row of it."""
+
+    text: str
+
+
+OP_NAMES = {"+": "add", "-": "sub", "*": "mul", "/": "div", "%": "mod", "<": "lt", ">": "gt", "<=": "le",
+            ">=": "ge", "==": "eq", "!=": "ne", "&&": "and", "||": "or", "&": "band", "|": "bor",
+            "^": "bxor", "<<": "shl", ">>": "shr", "!": "not", "~": "bnot"}
 
 
 class Unsupported(Exception):
@@ -143,12 +163,16 @@ class Emitter:
             if t.rows == 1 or t.cols == 1:
                 raise Unsupported(f"'{t}' matrices with one row or column are not supported by the GLSL back end")
             if not t.kind.is_float:
-                raise Unsupported(f"'{t}': GLSL has no integer or bool matrices")
+                return f"{self.type(T.Vector(t.kind, t.cols))}[{t.rows}]"
             prefix = "dmat" if self.scalar(t.kind) == "double" else "mat"
             return f"{prefix}{t.rows}" if t.rows == t.cols else f"{prefix}{t.rows}x{t.cols}"
         if isinstance(t, T.Struct):
             return glsl_name(t.name) if t.name else f"fxc_struct{t.uid}"
         if isinstance(t, T.Array):
+            if rows_matrix(t.element):
+                raise Unsupported(f"arrays of '{t.element}' are not supported by the GLSL back end: an integer "
+                                  "or bool matrix is an array of rows there, and fxc does not write arrays of "
+                                  "arrays (GLSL 4.30, ES 3.10); use an array of row vectors")
             return self.type(t.element) + f"[{t.size}]"
         if isinstance(t, T.Void):
             return "void"
@@ -156,12 +180,20 @@ class Emitter:
             return {None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D", "cube": "samplerCube"}[t.dim]
         raise Unsupported(f"'{t}' values cannot be used here in GLSL")
 
-    def decl(self, t: T.Type, name: str) -> str:
-        """A declaration `T name[N]` (GLSL puts array sizes after the name)."""
+    def decl(self, t: T.Type, name: str, span=None) -> str:
+        """A declaration `T name[N]` (GLSL puts array sizes after the name); span locates a type
+        GLSL cannot spell."""
+        if span is not None:
+            try:
+                return self.decl(t, name)
+            except Unsupported as u:
+                raise Unsupported(u.message, u.span or span) from None
         dims = ""
         while isinstance(t, T.Array):
             dims += f"[{t.size}]"
             t = t.element
+        if dims and rows_matrix(t):
+            self.type(T.Array(t, None))   # refused there: no arrays of arrays
         prec = "mediump " if self.d.es and isinstance(t, T.Numeric) and t.kind in (
             Kind.HALF, Kind.MIN16FLOAT, Kind.MIN10FLOAT) else ""
         return f"{prec}{self.type(t)} {name}{dims}"
@@ -212,6 +244,9 @@ class Emitter:
             if len(set(comps)) == 1:
                 return f"{self.type(t)}({comps[0]})"
             return f"{self.type(t)}({', '.join(comps)})"
+        if rows_matrix(t):
+            row = T.Vector(t.kind, t.cols)
+            return f"{self.type(t)}({', '.join(self.literal(r, row, constant) for r in value)})"
         if isinstance(t, T.Matrix):
             comps = [self.literal(c, T.Scalar(t.kind), constant) for row in value for c in row]
             return f"{self.type(t)}({', '.join(comps)})"
@@ -251,6 +286,8 @@ class Emitter:
         return f"{self.expr(e.base, POSTFIX)}.{glsl_name(e.field)}", POSTFIX
 
     def e_Unary(self, e: ir.Unary):
+        if rows_matrix(e.type) or rows_matrix(e.operand.type):
+            return self.rows_unary(e)
         if e.op == "!" and not isinstance(e.type, T.Scalar) and not T.is_scalarish(e.type):
             return f"not({self.expr(e.operand, ASSIGN)})", PRIMARY
         operand = self.expr(e.operand, UNARY)
@@ -260,10 +297,10 @@ class Emitter:
 
     def e_Binary(self, e: ir.Binary):
         op, lt = e.op, e.left.type
+        if rows_matrix(e.type) or rows_matrix(lt):   # (comparing float matrices gives a bool matrix)
+            return self.rows_binary(e)
         vector = isinstance(lt, (T.Vector, T.Matrix)) and not T.is_scalarish(lt)
         if op in VECTOR_COMPARE and vector:
-            if isinstance(lt, T.Matrix):
-                raise Unsupported("comparing matrices is not supported by the GLSL back end", e.span)
             return f"{VECTOR_COMPARE[op]}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
         if op in ("&&", "||") and vector:
             u = f"uvec{lt.size}"
@@ -288,6 +325,8 @@ class Emitter:
         return f"{self.expr(e.left, prec)} {op} {self.expr(e.right, prec + 1)}", prec
 
     def e_Assign(self, e: ir.Assign):
+        if isinstance(e.target, ir.MatrixSwizzle) and len(e.target.elements) > 1:
+            return self.matrix_swizzle_write(e), PRIMARY
         target = self.lvalue(e.target)
         if e.op == "=":
             return f"{target} = {self.expr(e.value, ASSIGN)}", ASSIGN
@@ -298,32 +337,58 @@ class Emitter:
         special = (op in ("/", "%") and kind is not None and kind.is_int and kind not in T.UNSIGNED_KINDS) \
             or (op == "%" and kind is not None and kind.is_float) \
             or (op == "*" and isinstance(tt, T.Matrix) and isinstance(value_t, T.Matrix)) \
-            or (value_t != tt)
+            or (value_t != tt) or rows_matrix(tt)
         if special:
-            combined = ir.Binary(value_t if value_t != tt else tt, op,
-                                 e.target if value_t == tt else ir.Convert(value_t, e.target), e.value)
-            rhs = self.expr(combined, ASSIGN)
-            if value_t != tt:
-                rhs = self.convert_text(self.expr(combined, POSTFIX), value_t, tt)
-            return f"{target} = {rhs}", ASSIGN
+            return f"{target} = {self.compound_value(e)}", ASSIGN
         return f"{target} {e.op} {self.expr(e.value, ASSIGN)}", ASSIGN
+
+    def compound_value(self, e: ir.Assign) -> str:
+        """`target op value` of a compound assignment, in the target's type (as an argument)."""
+        op, tt, value_t = e.op[:-1], e.target.type, e.value.type
+        combined = ir.Binary(value_t if value_t != tt else tt, op,
+                             e.target if value_t == tt else ir.Convert(value_t, e.target), e.value)
+        if value_t != tt:
+            return self.convert_text(self.expr(combined, POSTFIX), value_t, tt)
+        return self.expr(combined, ASSIGN)
+
+    def matrix_swizzle_write(self, e: ir.Assign) -> str:
+        """`m._m00_m11 = v` (or `op=`): GLSL cannot write through one expression to several matrix
+        elements, so a helper takes the matrix inout and writes the elements in order; it returns
+        the value, as the HLSL assignment does.  The checker refused repeated elements."""
+        t = e.target
+        if e.op != "=" and _has_side_effects(t.base):
+            raise Unsupported(f"'{e.op}' on several matrix elements needs a matrix expression without side effects "
+                              "(it is read and written apart)", t.span)
+        mt, vt = self.type(t.base.type), self.type(t.type)
+        name = "fxc_set_" + "_".join(f"m{r}{c}" for r, c in t.elements)
+        sig = f"{vt} {name}(inout {mt} m, {vt} v)"
+        body = "".join(f"    m[{r}][{c}] = v.{SWIZZLE[k]};\n" for k, (r, c) in enumerate(t.elements))
+        self.helpers.setdefault(("set", sig), f"{sig}\n{{\n{body}    return v;\n}}")
+        value = self.expr(e.value, ASSIGN) if e.op == "=" else self.compound_value(e)
+        return f"{name}({self.expr(t.base, ASSIGN)}, {value})"
 
     def lvalue(self, e: ir.Expr) -> str:
         if isinstance(e, ir.Swizzle) and (isinstance(e.base.type, T.Scalar) or T.is_scalarish(e.base.type)):
             return self.lvalue(e.base)
         if isinstance(e, ir.MatrixSwizzle):
             if len(e.elements) != 1:
-                raise Unsupported("writing several matrix elements through one swizzle is not supported", e.span)
+                raise Unsupported("'++' and '--' on several matrix elements at once are not supported by the "
+                                  "GLSL back end; write 'm._m00_m11 += 1'", e.span)
             r, c = e.elements[0]
             return f"{self.expr(e.base, POSTFIX)}[{r}][{c}]"
         return self.expr(e, UNARY)
 
     def e_IncDec(self, e: ir.IncDec):
+        if rows_matrix(e.target.type):
+            raise Unsupported(f"'{e.op}' on a whole '{e.target.type}' is not supported by the GLSL back end; "
+                              f"write '{e.op[0]}= 1'", e.span)
         target = self.lvalue(e.target)
         return (f"{e.op}{target}", UNARY) if e.prefix else (f"{target}{e.op}", POSTFIX)
 
     def e_Conditional(self, e: ir.Conditional):
         ct = e.cond.type
+        if isinstance(ct, T.Matrix) and not T.is_scalarish(ct):
+            return self.rows_conditional(e)
         if isinstance(ct, T.Scalar) or T.is_scalarish(ct):
             if not isinstance(e.type, T.Array) and (_has_side_effects(e.then) or _has_side_effects(e.otherwise)):
                 h = self.helper("choose", self.type(e.type))  # GLSL would evaluate one side only
@@ -368,6 +433,8 @@ class Emitter:
                               operand.span if operand is not None else None)
         if isinstance(src, (T.Texture, T.Sampler)) or isinstance(dst, (T.Texture, T.Sampler)):
             return text
+        if rows_matrix(src) or rows_matrix(dst):
+            return self.rows_convert(arg, src, dst, operand)
         if isinstance(src, (T.Struct, T.Array)):  # (float4)s: s's leading components, in order
             comps = self.flat_components(text, src)[:T.components(dst)]
             kind = T.Scalar(T.kind_of(dst))
@@ -416,6 +483,8 @@ class Emitter:
         if isinstance(t, (T.Scalar, T.Vector, T.Matrix)):
             if isinstance(t, T.Scalar):
                 return self.convert_text(self.expr(e.args[0], POSTFIX), e.args[0].type, t), PRIMARY
+            if rows_matrix(t):
+                return self.rows_construct(e), PRIMARY
             if isinstance(t, T.Matrix) and any(isinstance(a.type, T.Matrix) for a in e.args) and len(e.args) > 1:
                 raise Unsupported("building a matrix from a matrix and other values is not supported", e.span)
             return f"{self.type(t)}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
@@ -473,6 +542,7 @@ class Emitter:
 
     def e_Call(self, e: ir.Call):
         directions = [p.direction for p in e.func.params]
+        self.refuse_matrix_swizzle_out(e.args, directions)
         if self.converted_out_arguments(e.args, directions):
             return self.call_through_wrapper(e, directions), PRIMARY
         return f"{self.fn_names[e.func.uid]}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
@@ -533,6 +603,17 @@ class Emitter:
         self.lines, self.depth = saved
         return name
 
+    @staticmethod
+    def refuse_matrix_swizzle_out(args, directions) -> None:
+        """A swizzle of several matrix elements names no GLSL l-value: as an out argument it is
+        rewritten only where the call is a statement or an initialiser (swizzle_out_arguments)."""
+        for x, d in zip(args, directions):
+            if d != "in" and isinstance(x, ir.MatrixSwizzle) and len(x.elements) > 1:
+                raise Unsupported("a swizzle of several matrix elements as an out or inout argument is supported "
+                                  "by the GLSL back end only in a call that is a statement or a variable's "
+                                  "initialiser; pass a temporary variable and assign it to the swizzle after the "
+                                  "call", x.span)
+
     def e_IntrinsicCall(self, e: ir.IntrinsicCall):
         return self.intrinsic(e.name, e.args, e), PRIMARY
 
@@ -543,12 +624,14 @@ class Emitter:
 
     def intrinsic(self, name: str, args, e) -> str:
         resolved = getattr(e, "resolved", None)
+        if resolved is not None:
+            self.refuse_matrix_swizzle_out(args, resolved.directions)
         if resolved is not None and self.converted_out_arguments(args, resolved.directions):
             return self.call_through_wrapper(e, resolved.directions)
         a = [self.expr(x, ASSIGN) for x in args]      # as call arguments
         p = [self.expr(x, POSTFIX) for x in args]     # as operands of operators and swizzles
         if name == "mul":
-            return self.mul(args, p)
+            return self.mul(args, p, e)
         if name.startswith("tex"):
             return self.tex(name, args, a, p, e)
         template = intrinsics.GLSL.get(name)
@@ -556,8 +639,17 @@ class Emitter:
             raise Unsupported(f"'{name}' is not supported by the GLSL back end", e.span)
         if name == "abs" and T.kind_of(e.type) in T.UNSIGNED_KINDS:
             return p[0]   # GLSL has no abs(uint): an unsigned value is its own absolute value
+        componentwise = any(spec.endswith(":A") for _, spec in e.resolved.intrinsic.generics)
+        if rows_matrix(e.type) or any(rows_matrix(x.type) for x in args):
+            if name == "transpose":
+                return self.rows_transpose(args[0], e)
+            if componentwise and isinstance(e.type, T.Matrix) and all(d == "in" for d in e.resolved.directions):
+                return self.rows_intrinsic(name, args, e)
+            if name not in ("all", "any"):
+                bad = next((x.type for x in args if rows_matrix(x.type)), e.type)
+                raise Unsupported(f"'{name}' on '{bad}' is not supported by the GLSL back end (GLSL has no "
+                                  f"integer or bool matrices; fxc writes them as arrays of rows)", e.span)
         if not template.startswith("@"):
-            componentwise = any(spec.endswith(":A") for _, spec in e.resolved.intrinsic.generics)
             if componentwise and isinstance(e.type, T.Matrix) and any(isinstance(x.type, T.Matrix) for x in args):
                 # GLSL's built-ins take vectors: apply the template row by row (GLSL column by column)
                 rows = []
@@ -652,8 +744,10 @@ class Emitter:
         if feature:
             self.extensions.add(feature)
 
-    def mul(self, args, a) -> str:
+    def mul(self, args, a, e) -> str:
         at, bt = args[0].type, args[1].type
+        if rows_matrix(at) or rows_matrix(bt):
+            return self.rows_mul(args, e)
         if T.is_scalarish(at) or T.is_scalarish(bt):
             return f"({a[0]} * {a[1]})"
         if isinstance(at, T.Vector) and isinstance(bt, T.Vector):
@@ -752,6 +846,140 @@ class Emitter:
             return f"textureGather({s}, {rest[0]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
 
+    # ------------------------------------------------------------------ integer and bool matrices
+
+    def rows_helper(self, name: str, result: T.Type, params: list[T.Type], value: str) -> str:
+        """A helper `result name(p0, p1, ...) { return value; }` on arrays of rows; GLSL tells its
+        overloads apart by their parameter types, so name says what it does and not on what."""
+        args = ", ".join(f"{self.type(t)} p{k}" for k, t in enumerate(params))
+        sig = f"{self.type(result)} {name}({args})"
+        self.helpers.setdefault(("rows", sig), f"{sig}\n{{\n    return {value};\n}}")
+        return name
+
+    @staticmethod
+    def _row_type(t: T.Type) -> T.Type:
+        return T.Vector(t.kind, t.cols) if isinstance(t, T.Matrix) else t
+
+    def rows_unary(self, e: ir.Unary):
+        ot, rt = e.operand.type, e.type
+        rows = [self.expr(ir.Unary(self._row_type(rt), e.op, _Text(self._row_type(ot), f"p0[{k}]")), ASSIGN)
+                for k in range(rt.rows)]
+        name = self.rows_helper(f"fxc_{OP_NAMES[e.op]}", rt, [ot], f"{self.type(rt)}({', '.join(rows)})")
+        return f"{name}({self.expr(e.operand, ASSIGN)})", PRIMARY
+
+    def rows_binary(self, e: ir.Binary):
+        """Each row is the vector operation on the operands' rows (the checker converted both
+        operands to one shape): C division and remainder, comparisons, logic all as on vectors."""
+        lt, rt, res = e.left.type, e.right.type, e.type
+        rows = [self.expr(ir.Binary(self._row_type(res), e.op, _Text(self._row_type(lt), f"p0[{k}]"),
+                                    _Text(self._row_type(rt), f"p1[{k}]")), ASSIGN) for k in range(res.rows)]
+        name = self.rows_helper(f"fxc_{OP_NAMES[e.op]}", res, [lt, rt], f"{self.type(res)}({', '.join(rows)})")
+        return f"{name}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
+
+    def rows_conditional(self, e: ir.Conditional):
+        """`c ? a : b` with a matrix condition: component-wise, row by row (both sides evaluated)."""
+        ct, rt = e.cond.type, e.type
+        rows = [self.expr(ir.Conditional(self._row_type(rt), _Text(self._row_type(ct), f"p0[{k}]"),
+                                         _Text(self._row_type(rt), f"p1[{k}]"), _Text(self._row_type(rt), f"p2[{k}]")),
+                          ASSIGN) for k in range(rt.rows)]
+        name = self.rows_helper("fxc_select", rt, [ct, rt, rt], f"{self.type(rt)}({', '.join(rows)})")
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in (e.cond, e.then, e.otherwise))})", PRIMARY
+
+    def rows_convert(self, arg: str, src: T.Type, dst: T.Type, operand: ir.Expr | None) -> str:
+        """To or from an array of rows: a matrix row by row (truncated to the top-left corner),
+        a scalar splatted, a vector of as many components in row order."""
+        def refuse():
+            return Unsupported(f"converting '{src}' to '{dst}' is not supported by the GLSL back end",
+                               operand.span if operand is not None else None)
+        if not (T.is_numeric(src) and T.is_numeric(dst)):
+            raise refuse()
+        if isinstance(dst, T.Matrix):
+            rt = T.Vector(dst.kind, dst.cols)
+            if isinstance(src, T.Matrix) and not T.is_scalarish(src):
+                rows = [self.convert_text(f"p0[{k}]", T.Vector(src.kind, src.cols), rt) for k in range(dst.rows)]
+            elif T.is_scalarish(src):
+                rows = [f"{self.type(rt)}({'p0[0][0]' if isinstance(src, T.Matrix) else 'p0'})"] * dst.rows
+            elif isinstance(src, T.Vector) and src.size == T.components(dst):
+                rows = [f"{self.type(rt)}(p0.{SWIZZLE[k * dst.cols:(k + 1) * dst.cols]})" for k in range(dst.rows)]
+            else:
+                raise refuse()
+            value = f"{self.type(dst)}({', '.join(rows)})"
+        elif isinstance(dst, T.Scalar) or T.is_scalarish(dst):
+            value = f"{self.type(dst)}(p0[0][0])"
+        elif isinstance(dst, T.Vector) and dst.size == T.components(src):
+            value = f"{self.type(dst)}({', '.join(f'p0[{k}]' for k in range(src.rows))})"
+        else:
+            raise refuse()
+        return f"{self.rows_helper(f'fxc_to_{dst}', dst, [src], value)}({arg})"
+
+    def rows_construct(self, e: ir.Construct) -> str:
+        """`int2x2(7, -3, v)`: rows grouped in place when no argument spans two rows, else a
+        helper that takes the arguments and regroups their components."""
+        t = e.type
+        rt = self.type(T.Vector(t.kind, t.cols))
+        rows, current, filled = [], [], 0
+        for x in e.args:
+            n = T.components(x.type)
+            if not isinstance(x.type, (T.Scalar, T.Vector)) or filled + n > t.cols:
+                break
+            current.append(self.expr(x, ASSIGN))
+            filled += n
+            if filled == t.cols:
+                rows.append(f"{rt}({', '.join(current)})")
+                current, filled = [], 0
+        else:
+            if len(rows) == t.rows and not current:
+                return f"{self.type(t)}({', '.join(rows)})"
+        comps = [c for k, x in enumerate(e.args) for c, _ in self.flat_components(f"p{k}", x.type)]
+        if len(comps) != t.rows * t.cols:
+            raise Unsupported(f"'{t}' is built from {len(comps)} components here, not {t.rows * t.cols}", e.span)
+        value = f"{self.type(t)}(" + ", ".join(
+            f"{rt}({', '.join(comps[k * t.cols:(k + 1) * t.cols])})" for k in range(t.rows)) + ")"
+        name = self.rows_helper(f"fxc_make_{t}", t, [x.type for x in e.args], value)
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in e.args)})"
+
+    def rows_mul(self, args, e) -> str:
+        """mul on integer matrices, as sums of products (HLSL's row-vector convention)."""
+        at, bt, ret = args[0].type, args[1].type, e.type
+        if T.is_scalarish(at) or T.is_scalarish(bt):
+            m = bt if T.is_scalarish(at) else at
+            rows = [f"p0 * p1[{k}]" if m is bt else f"p0[{k}] * p1" for k in range(m.rows)]
+            value = f"{self.type(m)}({', '.join(rows)})"
+        elif isinstance(at, T.Vector):   # a row vector: the sum of the matrix's rows, weighted
+            value = " + ".join(f"p0.{SWIZZLE[k]} * p1[{k}]" for k in range(bt.rows))
+        elif isinstance(bt, T.Vector):   # a column vector: one dot product per row
+            value = f"{self.type(ret)}(" + ", ".join(
+                " + ".join(f"p0[{i}].{SWIZZLE[k]} * p1.{SWIZZLE[k]}" for k in range(at.cols))
+                for i in range(at.rows)) + ")"
+        else:
+            value = f"{self.type(ret)}(" + ", ".join(
+                " + ".join(f"p0[{i}].{SWIZZLE[k]} * p1[{k}]" for k in range(at.cols))
+                for i in range(at.rows)) + ")"
+        name = self.rows_helper("fxc_matmul", ret, [at, bt], value)   # (fxc_mul: the component-wise `*`)
+        return f"{name}({', '.join(self.expr(x, ASSIGN) for x in args)})"
+
+    def rows_intrinsic(self, name: str, args, e: ir.IntrinsicCall) -> str:
+        """A component-wise intrinsic on arrays of rows: its vector form on each row, in a helper."""
+        rt = self._row_type(e.type)
+        rows = []
+        for k in range(e.type.rows):
+            row_args = tuple(_Text(self._row_type(x.type), f"p{j}[{k}]") if isinstance(x.type, T.Matrix)
+                             else _Text(x.type, f"p{j}") for j, x in enumerate(args))
+            rows.append(self.intrinsic(name, row_args, replace(e, type=rt, args=row_args)))
+        value = f"{self.type(e.type)}({', '.join(rows)})"
+        helper = self.rows_helper(f"fxc_{name}", e.type, [x.type for x in args], value)
+        return f"{helper}({', '.join(self.expr(x, ASSIGN) for x in args)})"
+
+    def rows_transpose(self, x: ir.Expr, e) -> str:
+        t, ret = x.type, e.type
+        rt = self.type(T.Vector(ret.kind, ret.cols))
+        value = f"{self.type(ret)}(" + ", ".join(
+            f"{rt}({', '.join(f'p0[{r}].{SWIZZLE[c]}' for r in range(t.rows))})" for c in range(t.cols)) + ")"
+        return f"{self.rows_helper('fxc_transpose', ret, [t], value)}({self.expr(x, ASSIGN)})"
+
+    def e__Text(self, e: _Text):
+        return e.text, PRIMARY
+
     # ------------------------------------------------------------------ statements
 
     def line(self, text: str) -> None:
@@ -779,14 +1007,48 @@ class Emitter:
             self.depth -= 1
 
     def s_Local(self, s: ir.Local):
-        d = self.decl(s.var.type, self.var_name(s.var))
+        d = self.decl(s.var.type, self.var_name(s.var), s.var.span or s.span)
         if s.init is None:
             self.line(d + ";")
         else:
-            self.line(f"{d} = {self.expr(s.init, ASSIGN)};")
+            init, after = self.swizzle_out_arguments(s.init)
+            self.line(f"{d} = {self.expr(init, ASSIGN)};")
+            self.lines += after
 
     def s_ExprStmt(self, s: ir.ExprStmt):
-        self.line(self.expr(s.expr) + ";")
+        expr, after = self.swizzle_out_arguments(s.expr)
+        self.line(self.expr(expr) + ";")
+        self.lines += after
+
+    def swizzle_out_arguments(self, e: ir.Expr) -> tuple[ir.Expr, list[str]]:
+        """A call (a statement, or a variable's initialiser) with `m._m00_m11` as an out or inout
+        argument: GLSL has no l-value for several matrix elements, so the argument is a temporary,
+        read from the elements before the call (inout) and written back to them after it, in
+        order, as HLSL copies out parameters.  Returns the call and the lines that follow it."""
+        if isinstance(e, ir.Call):
+            directions = [p.direction for p in e.func.params]
+        elif isinstance(e, ir.IntrinsicCall) and e.resolved is not None:
+            directions = list(e.resolved.directions)
+        else:
+            return e, []
+        args, after = list(e.args), []
+        for k, (x, direction) in enumerate(zip(e.args, directions)):
+            if direction == "in" or not isinstance(x, ir.MatrixSwizzle) or len(x.elements) == 1:
+                continue
+            if _has_side_effects(x.base):
+                raise Unsupported("a swizzle of several matrix elements as an out or inout argument needs a "
+                                  "matrix expression without side effects (it is read and written apart)", x.span)
+            self.temp += 1
+            name = f"fxc_arg{self.temp}"
+            init = f" = {self.expr(x, ASSIGN)}" if direction == "inout" else ""
+            self.line(f"{self.decl(x.type, name)}{init};")
+            base = self.expr(x.base, POSTFIX)
+            after += ["    " * self.depth + f"{base}[{r}][{c}] = {name}.{SWIZZLE[j]};"
+                      for j, (r, c) in enumerate(x.elements)]
+            args[k] = _Text(x.type, name)
+        if not after:
+            return e, []
+        return replace(e, args=tuple(args)), after
 
     def s_If(self, s: ir.If):
         self.line(f"if ({self.expr(s.cond)})")
@@ -846,7 +1108,7 @@ class Emitter:
         q = "" if p.direction == "in" else p.direction + " "
         if isinstance(p.type, T.Sampler) and p.type.dim is None:
             return f"{q}{self.generic_sampler_type(p, fn)} {self.var_name(p)}"
-        return q + self.decl(p.type, self.var_name(p))
+        return q + self.decl(p.type, self.var_name(p), p.span)
 
     def generic_sampler_type(self, p: ir.Variable, fn: ir.Function) -> str:
         for n in ir.walk(fn.body):
