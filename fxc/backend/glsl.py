@@ -751,7 +751,10 @@ class Emitter:
         if T.is_scalarish(at) or T.is_scalarish(bt):
             return f"({a[0]} * {a[1]})"
         if isinstance(at, T.Vector) and isinstance(bt, T.Vector):
-            return f"dot({a[0]}, {a[1]})"
+            kind = T.kind_of(at)
+            if kind.is_float:
+                return f"dot({a[0]}, {a[1]})"
+            return f"{self.helper('dot', self.type(at), self.scalar(kind))}({a[0]}, {a[1]})"  # no integer dot in GLSL
         if isinstance(at, T.Vector):
             return f"({a[1]} * {a[0]})"  # mul(v, M) = M * v
         if isinstance(bt, T.Vector):

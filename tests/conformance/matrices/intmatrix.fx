@@ -72,6 +72,10 @@ technique IntMulVector < float4 Expected = {7, 6, -3, 11}; > { pass { PS4(IntMul
 float4 IntMulMatrix() : SV_Target { int2x2 c = mul(IM, IB); return float4(c[0], c[1]); }
 technique IntMulMatrix < float4 Expected = {10, -7, -10, 29}; > { pass { PS4(IntMulMatrix); } }
 
+// mul of two int vectors is their dot product, an int (GLSL's dot takes only floats).
+float4 IntMulVectorVector() : SV_Target { int d = mul(int3(1, -2, 3) * I, int3(4, 5, -6)); uint u = mul(uint2(3, 4) * I, uint2(5, 6)); return float4(d, u, 0, 1); }
+technique IntMulVectorVector < float4 Expected = {-24, 39, 0, 1}; > { pass { PS4(IntMulVectorVector); } }
+
 float4 IntMulScalar() : SV_Target { int2x2 a = mul(2 * I, IM); int2x2 b = mul(IM, -I); return float4(a[0], b[1]); }
 technique IntMulScalar < float4 Expected = {2, -4, -3, -4}; > { pass { PS4(IntMulScalar); } }
 
