@@ -658,6 +658,12 @@ CASES = [
      'float f(float3x4 m) { return determinant(m); }\n'
      '                             ^~~~~~~~~~~~~~\n'
      'fxc: note: candidate: scalar determinant(T m), where T is a float square matrix\n'),
+    ('f32tof16_matrix',   # Microsoft documents uint .. uint4 f32tof16(float .. float4) only
+     'uint2x2 f(float2x2 m) { return f32tof16(m); }',
+     "t.fx:1:32: error: no matching overload of 'f32tof16' for (float2x2): a scalar or vector is required [no-overload]\n"
+     'uint2x2 f(float2x2 m) { return f32tof16(m); }\n'
+     '                               ^~~~~~~~~~~\n'
+     'fxc: note: candidate: uint<T> f32tof16(T x), where T is a float scalar or vector\n'),
     ('normalize_matrix',
      'float3x3 f(float3x3 m) { return normalize(m); }',
      "t.fx:1:33: error: no matching overload of 'normalize' for (float3x3): a scalar or vector is required [no-overload]\n"

@@ -14,8 +14,10 @@ import math
 import struct
 
 from ..diagnostics import Diagnostics
-from ..semantic import intrinsics, ir
+from ..semantic import intrinsics, ir, signs
 from ..semantic import types as T
+from ..semantic.fold import flatten
+from ..semantic.values import componentwise
 from ..semantic.types import Kind
 from ..lower.program import Access, StageProgram
 from . import helpers
@@ -101,6 +103,7 @@ class Emitter:
         self.lines: list[str] = []
         self.depth = 0
         self.temp = 0
+        self.written: set[int] | None = None   # the entry point's parameters it writes (lazily)
 
     # ------------------------------------------------------------------ types
 
@@ -264,7 +267,25 @@ class Emitter:
             h = self.helper("fmod", self.type(lt))
             return f"{h}({self.expr(e.left, ASSIGN)}, {self.expr(e.right, ASSIGN)})", PRIMARY
         prec = BINARY_PREC[op]
+        if op in ("<<", ">>"):
+            return f"{self.expr(e.left, prec)} {op} {self.shift_count(e.right)}", prec
         return f"{self.expr(e.left, prec)} {op} {self.expr(e.right, prec + 1)}", prec
+
+    def shift_count(self, count: ir.Expr) -> str:
+        """A shift's count as Direct3D reads it: its low 5 bits (ishl / ishr / ushr), where GLSL
+        leaves counts of 32 and more undefined.  A constant count is masked here (and is left as
+        written when it is in 0..31); any other gets `& 31`.  At the right operand's precedence."""
+        from ..semantic.fold import NotConstant, fold
+        try:
+            value = fold(count, {})
+        except NotConstant:
+            value = None
+        if value is not None:
+            if all(0 <= c <= 31 for c in flatten(value, count.type)):
+                return self.expr(count, SHIFT + 1)
+            return self.literal(componentwise(lambda c: c & 31, count.type, value), count.type)
+        mask = "31u" if T.kind_of(count.type) in T.UNSIGNED_KINDS else "31"
+        return f"({self.expr(count, BITAND)} & {mask})"
 
     def e_Assign(self, e: ir.Assign):
         target = self.lvalue(e.target)
@@ -285,6 +306,8 @@ class Emitter:
             if value_t != tt:
                 rhs = self.convert_text(self.expr(combined, POSTFIX), value_t, tt)
             return f"{target} = {rhs}", ASSIGN
+        if op in ("<<", ">>"):
+            return f"{target} {e.op} {self.shift_count(e.value)}", ASSIGN
         return f"{target} {e.op} {self.expr(e.value, ASSIGN)}", ASSIGN
 
     def lvalue(self, e: ir.Expr) -> str:
@@ -322,11 +345,14 @@ class Emitter:
 
     def e_Convert(self, e: ir.Convert):
         src, dst = e.operand.type, e.type
-        if isinstance(e.operand, ir.Const) and T.is_flat_numeric(src) and T.is_flat_numeric(dst):
-            from ..semantic.fold import NotConstant, convert
-            try:
-                return self.e_Const(ir.Const(dst, convert(e.operand.value, src, dst)))
-            except NotConstant:   # an infinity or NaN to an integer: converted where it runs
+        float_to_int = T.kind_of(src) is not None and T.kind_of(src).is_float and \
+            T.kind_of(dst) is not None and T.kind_of(dst).is_int
+        if (isinstance(e.operand, ir.Const) or float_to_int) and T.is_flat_numeric(src) and T.is_flat_numeric(dst):
+            from ..semantic.fold import NotConstant, convert, fold
+            try:   # (a constant converted to an integer is folded rather than wrapped in ftoi)
+                value = e.operand.value if isinstance(e.operand, ir.Const) else fold(e.operand, {})
+                return self.e_Const(ir.Const(dst, convert(value, src, dst)))
+            except NotConstant:   # (not a value convert knows: converted where it runs)
                 pass
         if src == dst or (T.is_flat_numeric(src) and T.is_flat_numeric(dst) and self.type(src) == self.type(dst)):
             return self._expr(e.operand)   # (float1 and float, half and float: one GLSL type)
@@ -348,6 +374,16 @@ class Emitter:
             kind = T.Scalar(T.kind_of(dst))
             parts = [self.convert_text(c, ct, kind) for c, ct in comps]
             return parts[0] if isinstance(dst, T.Scalar) else f"{self.type(dst)}({', '.join(parts)})"
+        sk, dk = T.kind_of(src), T.kind_of(dst)
+        if sk is not None and sk.is_float and dk is not None and dk.is_int and not isinstance(dst, T.Matrix) \
+                and not (operand is not None and self.pixel_coordinates(operand)):
+            if T.is_scalarish(src) and not T.is_scalarish(dst):   # converted once, then splat
+                one = T.Scalar(dk)
+                return self.convert_text(self.convert_text(text, src, one, operand), one, dst)
+            shaped = T.with_kind(dst, sk)   # reshaped as a float value, then ftoi / ftou
+            if self.type(shaped) != self.type(src):
+                text = self.convert_text(text, src, shaped, operand)
+            return self.float_to_int(text, shaped, dk)
         ss = T.shape_of(src)
         if T.is_scalarish(src):
             if isinstance(src, T.Matrix) and T.components(src) == 1 and ss:
@@ -364,6 +400,52 @@ class Emitter:
                 return part if src.kind == dst.kind else f"{self.type(dst)}({part})"
             return text if src.kind == dst.kind else f"{self.type(dst)}({arg})"
         return f"{self.type(dst)}({arg})"
+
+    def pixel_coordinates(self, e: ir.Expr) -> bool:
+        """e reads only x and y of the pixel shader's VPOS / SV_Position input, and nothing in the
+        entry point writes that parameter: a pixel's coordinates, which GLSL's int() converts
+        exactly (`Load(int3(i.pos.xy, 0))` needs no ftoi)."""
+        if self.p.stage != "ps":
+            return False
+        if isinstance(e, ir.Swizzle):
+            if not set(e.components) <= {0, 1}:
+                return False
+            e = e.base
+        elif T.components(e.type) > 2:
+            return False
+        path: list[str] = []
+        while isinstance(e, ir.FieldRef):
+            path.insert(0, e.field)
+            e = e.base
+        if not isinstance(e, ir.VarRef):
+            return False
+        if not any(a.builtin == "gl_FragCoord" and a.path == tuple(path)
+                   for a in self.p.inputs_by_param.get(e.var.uid, ())):
+            return False
+        return e.var.uid not in self.written_params()
+
+    def written_params(self) -> set[int]:
+        """The entry point's parameters it assigns to or passes as out / inout arguments."""
+        if self.written is None:
+            def root(x):
+                while isinstance(x, (ir.Swizzle, ir.MatrixSwizzle, ir.FieldRef, ir.Index, ir.Convert)):
+                    x = x.operand if isinstance(x, ir.Convert) else x.base
+                return x.var.uid if isinstance(x, ir.VarRef) else None
+            self.written = set()
+            for n in ir.walk(self.p.entry.body):
+                if isinstance(n, (ir.Assign, ir.IncDec)):
+                    self.written.add(root(n.target))
+                elif isinstance(n, ir.Call):
+                    self.written |= {root(a) for a, q in zip(n.args, n.func.params) if q.direction != "in"}
+                elif isinstance(n, (ir.IntrinsicCall, ir.MethodCall)) and n.resolved is not None:
+                    self.written |= {root(a) for a, d in zip(n.args, n.resolved.directions) if d != "in"}
+        return self.written
+
+    def float_to_int(self, text: str, src: T.Type, kind: T.Kind) -> str:
+        """Direct3D 10's ftoi / ftou (clamped, NaN to 0: helpers.py) of a float value of the
+        result's shape.  Constants were folded with the same rule (values.scalar_cast)."""
+        arg = text[1:-1] if text.startswith("(") and text.endswith(")") and _balanced(text[1:-1]) else text
+        return f"{self.helper('ftou' if kind in T.UNSIGNED_KINDS else 'ftoi', self.type(src))}({arg})"
 
     def flat_components(self, text: str, t: T.Type) -> list[tuple[str, T.Type]]:
         """Every scalar of an aggregate value as (GLSL text, scalar type), in HLSL's order."""
@@ -393,13 +475,22 @@ class Emitter:
                 return self.convert_text(self.expr(e.args[0], POSTFIX), e.args[0].type, t), PRIMARY
             if isinstance(t, T.Matrix) and any(isinstance(a.type, T.Matrix) for a in e.args) and len(e.args) > 1:
                 raise Unsupported("building a matrix from a matrix and other values is not supported", e.span)
-            return f"{self.type(t)}({', '.join(self.expr(a, ASSIGN) for a in e.args)})", PRIMARY
+            return f"{self.type(t)}({', '.join(self.construct_arg(a, t) for a in e.args)})", PRIMARY
         from ..semantic.fold import NotConstant, fold
         try:
             return self.e_Const(ir.Const(t, fold(e, {})))
         except NotConstant:
             pass
         return self.aggregate(e), PRIMARY
+
+    def construct_arg(self, a: ir.Expr, t: T.Type) -> str:
+        """A constructor's argument; a float one of an integer vector is converted as HLSL
+        converts it (ftoi / ftou), not by GLSL's constructor."""
+        ak = T.kind_of(a.type)
+        if t.kind.is_int and ak is not None and ak.is_float and isinstance(a.type, (T.Scalar, T.Vector)) \
+                and not self.pixel_coordinates(a):
+            return self.convert_text(self.expr(a, POSTFIX), a.type, T.with_kind(a.type, t.kind), a)
+        return self.expr(a, ASSIGN)
 
     def aggregate(self, e: ir.Construct) -> str:
         """An array or struct from a flat list of leaves: regrouped element by element."""
@@ -552,13 +643,43 @@ class Emitter:
             wrap = h == "countbits" or (h != "reversebits" and T.kind_of(e.type) in T.UNSIGNED_KINDS)
             return f"{self.type(e.type)}({text})" if wrap else text
         if h in ("f16tof32", "f32tof16"):
-            if not scalar0:
-                raise Unsupported(f"vector '{h}' is not supported by the GLSL back end", e.span)
             self.need(self.d.packing, e, h)
+            if not scalar0:   # two components per packHalf2x16 / unpackHalf2x16
+                return f"{self.helper(h, t0)}({a[0]})"
             if h == "f16tof32":
                 return f"unpackHalf2x16({a[0]}).x"
             return f"packHalf2x16(vec2({a[0]}, 0.0))"
+        if h == "pow":
+            return self.pow(args, a, p, e)
+        if h == "D3DCOLORtoUBYTE4":   # (int4)(c.zyxw * 255.001953), converted as ftoi converts
+            return self.float_to_int(f"{p[0]}.zyxw * 255.001953", args[0].type, Kind.INT)
         raise Unsupported(f"'{h}' is not supported by the GLSL back end", e.span)
+
+    def pow(self, args, a, p, e) -> str:
+        """GLSL's pow is undefined for x < 0, and for x == 0 with y <= 0, where Microsoft
+        documents NaN, and inf for y < 0: a helper selects them (helpers.py), leaving out the
+        case the operands rule out, and none at all when x > 0, or x >= 0 and y > 0, is proved
+        (semantic/signs.py): `pow(saturate(d), 16.0)` stays a bare pow."""
+        from ..semantic.fold import NotConstant, fold
+        try:   # constants: the folder's pow follows the same table
+            return self.literal(fold(e, {}), e.type)
+        except NotConstant:
+            pass
+        x, y = args
+        if signs.positive(x) or (signs.nonnegative(x) and signs.positive(y)):
+            kind = None
+        elif signs.nonnegative(x):
+            kind = "pow_nonneg"     # only 0^y for y < 0
+        elif signs.positive(y):
+            kind = "pow_posexp"     # only x < 0
+        else:
+            kind = "pow"
+        if isinstance(e.type, T.Matrix):   # row by row (a GLSL column each)
+            fn = "pow" if kind is None else self.helper(kind, f"vec{e.type.cols}")
+            rows = ", ".join(f"{fn}({p[0]}[{k}], {p[1]}[{k}])" for k in range(e.type.rows))
+            return f"{self.type(e.type)}({rows})"
+        fn = "pow" if kind is None else self.helper(kind, self.type(e.type))
+        return f"{fn}({a[0]}, {a[1]})"
 
     def bits_plain(self, h: str, at: T.Type, arg: str, e) -> str:
         """countbits & co on 32-bit unsigned values (helpers.py); signed arguments go in as

@@ -102,10 +102,101 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
                 + (" + ".join(f"p[{k}]" for k in range(int(t[-1]))) if t[-1].isdigit() else "p") + ";\n}"),
         "noise": lambda: ("fxc_noise", f"float fxc_noise({t} x)\n{{\n    return fxc_perlin({_TO_VEC3[t]});\n}}"),
         "perlin": lambda: ("fxc_perlin", _PERLIN),
+        # Direct3D 10's ftoi / ftou (float to int / uint), pow's documented special cases
+        "ftoi": lambda: ("fxc_ftoi", _float_to_int(t, unsigned=False)),
+        "ftou": lambda: ("fxc_ftou", _float_to_int(t, unsigned=True)),
+        "pow": lambda: ("fxc_pow", _pow(t, "fxc_pow", negative_base=True, zero_base=True)),
+        "pow_nonneg": lambda: ("fxc_pow_nonneg", _pow(t, "fxc_pow_nonneg", negative_base=False, zero_base=True)),
+        "pow_posexp": lambda: ("fxc_pow_posexp", _pow(t, "fxc_pow_posexp", negative_base=True, zero_base=False)),
+        # f32tof16 / f16tof32 on vectors: two halves per packHalf2x16 / unpackHalf2x16
+        "f32tof16": lambda: ("fxc_f32tof16", _f32tof16(t)),
+        "f16tof32": lambda: ("fxc_f16tof32", _f16tof32(t)),
         "splat_matrix": lambda: ("fxc_splat_" + t, f"{t} fxc_splat_{t}(float x)\n{{\n    return {t}("
                          + ", ".join("x" for _ in range(_mat_components(t))) + ");\n}"),
     }
     return defs[name]()
+
+
+def _float_to_int(t: str, unsigned: bool) -> str:
+    """ftoi / ftou: truncation toward zero of the value clamped to [-2147483648.999,
+    2147483647.999] (ftou: [0, 4294967295.999]), NaN to 0, where GLSL's int() / uint() leave
+    NaN and out-of-range values undefined.  2^31 - 1 and 2^32 - 1 are not floats: the clamp stops
+    at the largest float below 2^31 (2^31 - 128; below 2^32, 2^32 - 256), and values from 2^31
+    (2^32) up get the missing 127 (255) added after the conversion.  Doubles hold 2^31 - 1 and
+    2^32 - 1: one clamp does.  A select or two each way."""
+    double = t.startswith("d")
+    n = "" if t in ("float", "double") else t[-1]
+    it = ("uint" if unsigned else "int") if not n else ("uvec" if unsigned else "ivec") + n
+    lf = "lf" if double else ""
+
+    def c(v: str) -> str:   # a constant of type t
+        return f"{v}{lf}" if not n else f"{t}({v}{lf})"
+
+    head = f"{it} fxc_{'ftou' if unsigned else 'ftoi'}({t} x)\n{{\n"
+    if unsigned:
+        top = "4294967295.0" if double else "4294967040.0"
+        clamped = (f"x > {c('0.0')} ? min(x, {top}{lf}) : {c('0.0')}" if not n else
+                   f"mix({c('0.0')}, min(x, {top}{lf}), greaterThan(x, {c('0.0')}))")
+        if double:
+            return head + f"    return {it}({clamped});\n}}"
+        high = (f"x >= 4294967296.0 ? 4294967295u : u" if not n else
+                f"u + {it}(greaterThanEqual(x, {c('4294967296.0')})) * 255u")
+        return head + f"    {it} u = {it}({clamped});\n    return {high};\n}}"
+    top = "2147483647.0" if double else "2147483520.0"
+    finite = f"isnan(x) ? {c('0.0')} : x" if not n else f"mix(x, {c('0.0')}, isnan(x))"
+    clamped = f"clamp({finite}, -2147483648.0{lf}, {top}{lf})"
+    if double:
+        return head + f"    return {it}({clamped});\n}}"
+    high = (f"x >= 2147483648.0 ? 2147483647 : i" if not n else
+            f"i + {it}(greaterThanEqual(x, {c('2147483648.0')})) * 127")
+    return head + f"    {it} i = {it}({clamped});\n    return {high};\n}}"
+
+
+_INF, _NAN = "uintBitsToFloat(0x7f800000u)", "uintBitsToFloat(0x7fc00000u)"
+
+
+def _pow(t: str, name: str, negative_base: bool, zero_base: bool) -> str:
+    """pow as Microsoft documents it where GLSL leaves it undefined: NaN for x < 0 (any y), inf
+    for x == 0 and y < 0 (0^0 is the GPU's: 0, 1 or NaN).  The emitter picks the variant that
+    leaves out what the checker proves cannot happen (x >= 0, y > 0)."""
+    scalar = t == "float"
+    body, r = "", "pow(x, y)"
+    if zero_base and scalar:
+        r = f"(x == 0.0 && y < 0.0) ? {_INF} : pow(x, y)"
+    elif zero_base:
+        n, z = t[-1], f"{t}(0.0)"
+        body = f"    bvec{n} inf = bvec{n}(uvec{n}(equal(x, {z})) & uvec{n}(lessThan(y, {z})));\n"
+        r = f"mix(pow(x, y), {t}({_INF}), inf)"
+    if not negative_base:
+        body += f"    return {r};\n"
+    elif scalar:
+        body += f"    float r = {r};\n    return x < 0.0 ? {_NAN} : r;\n"
+    else:
+        body += f"    {t} r = {r};\n    return mix(r, {t}({_NAN}), lessThan(x, {t}(0.0)));\n"
+    return f"{t} {name}({t} x, {t} y)\n{{\n{body}}}"
+
+
+def _f32tof16(t: str) -> str:
+    """packHalf2x16 puts its first component in the low 16 bits, its second in the high ones."""
+    n = int(t[-1])
+    lines = ["    uint p = packHalf2x16(v.xy);"]
+    comps = ["p & 0xFFFFu", "p >> 16u"]
+    if n == 3:
+        comps.append("packHalf2x16(vec2(v.z, 0.0))")
+    if n == 4:
+        lines.append("    uint q = packHalf2x16(v.zw);")
+        comps += ["q & 0xFFFFu", "q >> 16u"]
+    return (f"uvec{n} fxc_f32tof16({t} v)\n{{\n" + "\n".join(lines)
+            + f"\n    return uvec{n}({', '.join(comps)});\n}}")
+
+
+def _f16tof32(t: str) -> str:
+    """Only the low 16 bits of each component count (Microsoft: "the float16 stored in the
+    low-half of the uint")."""
+    n = int(t[-1])
+    xy = "unpackHalf2x16((u.x & 0xFFFFu) | (u.y << 16u))"
+    rest = {2: "", 3: ", unpackHalf2x16(u.z).x", 4: ", unpackHalf2x16((u.z & 0xFFFFu) | (u.w << 16u))"}[n]
+    return f"vec{n} fxc_f16tof32({t} u)\n{{\n    return {xy if n == 2 else f'vec{n}({xy}{rest})'};\n}}"
 
 
 def _frexp_plain(t: str) -> str:

@@ -229,6 +229,13 @@ class Checker:
             return None
         if not isinstance(x.type, T.Scalar) or not (x.type.kind.is_int or x.type.kind is Kind.BOOL):
             if isinstance(x.type, T.Scalar) and x.type.kind.is_float:
+                try:   # (ftoi would clamp 1e39 to 2^31 - 1: an error, not a huge array)
+                    v = fold(x, self.consts)
+                except NotConstant:
+                    v = 0.0
+                if not -2 ** 31 <= v < 2 ** 31:   # (NaN too)
+                    self.error("not-constant", f"{what} must be an integer constant, not {v:g}", e.span)
+                    return None
                 x = ir.Convert(T.INT, x, span=x.span)
             else:
                 self.error("not-constant", f"{what} must be an integer constant", e.span)

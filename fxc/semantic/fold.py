@@ -199,7 +199,7 @@ class Folder:
 
 def fold(e: ir.Expr, consts: Mapping[int, object]):
     """The value of e, or NotConstant (also where Python's arithmetic gives up: a domain error,
-    an infinity converted to an integer, ...: the value is then computed where the code runs)."""
+    an integer division by zero, ...: the value is then computed where the code runs)."""
     try:
         return Folder(consts).fold(e)
     except (ValueError, ZeroDivisionError, OverflowError):

@@ -133,7 +133,7 @@ ROWS: list[Intrinsic] = [
     _row("noise", "float NAME(T x)", T="f:V", stages=frozenset({"tx"}),
          doc="Perlin noise: only in texture fill functions (tx_1_0)"),
     _row("normalize", "T NAME(T v)", T="f:SV", doc="v / length(v)"),
-    _row("pow", "T NAME(T x, T y)", T="f:A", doc="x^y"),
+    _row("pow", "T NAME(T x, T y)", T="f:A", doc="x^y; NaN for x < 0, inf for x == 0 and y < 0"),
     _row("reflect", "T NAME(T i, T n)", T="f:SV", doc="i - 2 n dot(n, i)"),
     _row("refract", "T NAME(T i, T n, elem<T> eta)", T="f:SV", doc="refraction vector, 0 past the critical angle"),
     _row("sign", "int<T> NAME(T x)", T="n:A", doc="-1, 0 or 1 per component"),
@@ -148,8 +148,10 @@ ROWS: list[Intrinsic] = [
     _row("firstbithigh", "T NAME(T x)", T="i:SV", min_sm=5.0, doc="index of the highest set bit"),
     _row("firstbitlow", "T NAME(T x)", T="i:SV", min_sm=5.0, doc="index of the lowest set bit"),
     _row("reversebits", "T NAME(T x)", T="u:SV", min_sm=5.0, doc="bit order reversed"),
-    _row("f16tof32", "float<T> NAME(T x)", T="u:SV", min_sm=4.0, doc="half-precision bits to float"),
-    _row("f32tof16", "uint<T> NAME(T x)", T="f:SV", min_sm=4.0, doc="float to half-precision bits"),
+    _row("f16tof32", "float<T> NAME(T x)", T="u:SV", min_sm=4.0,
+         doc="the half in the low 16 bits to float, per component (uint to uint4)"),
+    _row("f32tof16", "uint<T> NAME(T x)", T="f:SV", min_sm=4.0,
+         doc="float to half-precision bits in the low 16 bits, per component (float to float4)"),
     _row("D3DCOLORtoUBYTE4", "int4 NAME(float4 c)", doc="a D3DCOLOR to bytes: (int4)(c.zyxw * 255.001953)"),
     # ---- DX9 texture sampling: implicit derivatives only in pixel shaders
     _row("tex1D", "float4 NAME(sampler1D s, float t)", "float4 NAME(sampler1D s, float t, float dx, float dy)", stages=PS),
@@ -543,6 +545,19 @@ def _round_half_even(x: float) -> float:
     return float(round(x))
 
 
+def _pow(x: float, y: float) -> float:
+    """Microsoft's table: NaN for x < 0, inf for x == 0 and y < 0, 0 for x == 0 and y > 0; 0^0
+    (the GPU's 0, 1 or NaN) is 1, as C's pow."""
+    if x < 0 or math.isnan(x) or math.isnan(y):
+        return math.nan
+    if x == 0:
+        return math.inf if y < 0 else 0.0 if y > 0 else 1.0
+    try:
+        return math.pow(x, y)
+    except OverflowError:
+        return math.inf
+
+
 def _smoothstep(lo: float, hi: float, x: float) -> float:
     t = min(max((x - lo) / (hi - lo), 0.0), 1.0)
     return t * t * (3 - 2 * t)
@@ -558,7 +573,7 @@ _SCALAR_FOLD: dict[str, object] = {
     "degrees": math.degrees, "radians": math.radians, "saturate": lambda x: min(max(x, 0.0), 1.0),
     "rcp": lambda x: 1 / x, "atan2": math.atan2, "clamp": lambda x, lo, hi: min(max(x, lo), hi),
     "fmod": math.fmod, "ldexp": lambda x, e: x * 2.0 ** e, "lerp": lambda a, b, s: a + s * (b - a),
-    "mad": lambda a, b, c: a * b + c, "max": max, "min": min, "pow": math.pow,
+    "mad": lambda a, b, c: a * b + c, "max": max, "min": min, "pow": _pow,
     "sign": lambda x: (x > 0) - (x < 0), "smoothstep": _smoothstep,
     "step": lambda y, x: 1.0 if x >= y else 0.0,
 }
@@ -648,10 +663,10 @@ GLSL: dict[str, str] = {
     "length": "length({0})", "lerp": "mix({0}, {1}, {2})", "lit": "@lit", "mad": "({p0} * {p1} + {p2})",
     "max": "max({0}, {1})", "min": "min({0}, {1})", "modf": "@modf", "noise": "@noise",
     "normalize": "normalize({0})",
-    "pow": "pow({0}, {1})", "reflect": "reflect({0}, {1})", "refract": "refract({0}, {1}, {2})",
+    "pow": "@pow", "reflect": "reflect({0}, {1})", "refract": "refract({0}, {1}, {2})",
     "sign": "@sign", "sincos": "@sincos", "smoothstep": "smoothstep({0}, {1}, {2})", "step": "step({0}, {1})",
     "transpose": "transpose({0})", "asfloat": "@asfloat", "asint": "@asint", "asuint": "@asuint",
     "countbits": "@countbits", "firstbithigh": "@firstbithigh", "firstbitlow": "@firstbitlow",
     "reversebits": "@reversebits", "f16tof32": "@f16tof32", "f32tof16": "@f32tof16",
-    "D3DCOLORtoUBYTE4": "ivec4({p0}.zyxw * 255.001953)",
+    "D3DCOLORtoUBYTE4": "@D3DCOLORtoUBYTE4",
 }

@@ -22,14 +22,15 @@ def _f32(x: float) -> float:
 
 
 def scalar_cast(v, kind: Kind):
-    """Converts one component as HLSL does (float to int truncates toward zero)."""
+    """Converts one component as HLSL does: float to int as Direct3D 10's ftoi / ftou do
+    (truncation toward zero of the value clamped to [-2147483648.999, 2147483647.999], or
+    [0, 4294967295.999] for uint; NaN is 0), integers to integers by their low 32 bits."""
     if kind is Kind.BOOL:
         return bool(v)
     if kind.is_int:
         if isinstance(v, float):
-            if math.isnan(v) or math.isinf(v):
-                raise NotConstant()
-            v = int(v)  # truncation toward zero
+            lo, hi = (0, 0xFFFFFFFF) if kind in T.UNSIGNED_KINDS else (-(1 << 31), (1 << 31) - 1)
+            return 0 if math.isnan(v) else hi if v >= hi else lo if v <= lo else int(v)
         v = int(v)
         if kind in T.UNSIGNED_KINDS:
             return v & 0xFFFFFFFF

@@ -61,18 +61,26 @@ technique Reversebits <
     float4 Expected = {32768, 61440, 7786, 11336}; > { pass { PS5(Reversebits); } }
 
 float4 F32tof16() : SV_Target { return f32tof16(Halves); }
-technique F32tof16 < string XFail = "fxc rejects f32tof16 and f16tof32 on vectors (\"not supported by the GLSL back end\")";
-    float4 Expected = {15360, 49152, 31743, 14336}; > { pass { PS5(F32tof16); } }
+technique F32tof16 < float4 Expected = {15360, 49152, 31743, 14336}; > { pass { PS5(F32tof16); } }
 
 float4 F32tof16Infinity() : SV_Target { return float4(f32tof16(1 / Zero), f32tof16(-1 / Zero), f32tof16(Zero), f32tof16(-Zero)); }
 technique F32tof16Infinity < float4 Expected = {31744, 64512, 0, 32768}; > { pass { PS5(F32tof16Infinity); } }
 
 float4 F16tof32() : SV_Target { return f16tof32(HalfBits); }
-technique F16tof32 < string XFail = "fxc rejects f32tof16 and f16tof32 on vectors (\"not supported by the GLSL back end\")";
-    float4 Expected = {1, -2, 65504, 5.96046448e-08}; float Tolerance = 0; > { pass { PS5(F16tof32); } }
+technique F16tof32 < float4 Expected = {1, -2, 65504, 5.96046448e-08}; float Tolerance = 0; > { pass { PS5(F16tof32); } }
 
 float4 F16tof32Specials() : SV_Target { return float4(f16tof32(0x7C00 + HalfBits.w - 1), f16tof32(0xFC00 + HalfBits.w - 1), f16tof32(0x8000), f16tof32(0x3555)); }
 technique F16tof32Specials < string Expected = "inf -inf 0 0.333251953"; > { pass { PS5(F16tof32Specials); } }
+
+float4 F32tof16TwoAndThree() : SV_Target { uint2 a = f32tof16(Halves.xy); uint3 b = f32tof16(Halves.yzw); return float4(a.y, b.x, b.z, a.x); }
+technique F32tof16TwoAndThree < float4 Expected = {49152, 49152, 14336, 15360}; > { pass { PS5(F32tof16TwoAndThree); } }
+
+// only the low 16 bits hold the half
+float4 F16tof32IgnoresHighBits() : SV_Target { return f16tof32(HalfBits | 0xFFFF0000); }
+technique F16tof32IgnoresHighBits < float4 Expected = {1, -2, 65504, 5.96046448e-08}; float Tolerance = 0; float RelTolerance = 0; > { pass { PS5(F16tof32IgnoresHighBits); } }
+
+float4 F16tof32TwoAndThree() : SV_Target { uint4 j = HalfBits | 0xABCD0000; float2 a = f16tof32(j.xy); float3 b = f16tof32(j.yzw); return float4(a.x, a.y * b.x, b.y, b.z); }
+technique F16tof32TwoAndThree < float4 Expected = {1, 4, 65504, 5.96046448e-08}; float Tolerance = 0; float RelTolerance = 0; > { pass { PS5(F16tof32TwoAndThree); } }
 
 float4 ColorToUbyte4() : SV_Target { return D3DCOLORtoUBYTE4(float4(1, 0.6, 0.2, 0) * F.x); }
 technique ColorToUbyte4 < float4 Expected = {51, 153, 255, 0}; > { pass { PS5(ColorToUbyte4); } }

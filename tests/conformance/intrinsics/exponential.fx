@@ -48,14 +48,39 @@ float4 PowZeroCases() : SV_Target { return float4(pow(Zero, 3), pow(L.x, 0), pow
 technique PowZeroCases < float4 Expected = {0, 1, 0, 1}; > { pass { PS4(PowZeroCases); } }
 
 float4 PowOfNegativeIsNan() : SV_Target { return float4(pow(Minus2, 2), pow(Minus2, 0.5), pow(Minus2, 3), 0); }
-technique PowOfNegativeIsNan < string Expected = "nan nan nan 0";
-    string XFail = "fxc emits GLSL pow, undefined for x < 0; Microsoft documents NaN for any negative x (llvmpipe returns x^y for whole y)"; >
+technique PowOfNegativeIsNan < string Expected = "nan nan nan 0"; >
 { pass { PS4(PowOfNegativeIsNan); } }
 
 float4 PowOfZeroToNegativeIsInf() : SV_Target { return float4(pow(Zero, -1), pow(Zero, Minus2), 0, 0); }
-technique PowOfZeroToNegativeIsInf < string Expected = "inf inf 0 0";
-    string XFail = "fxc emits GLSL pow, undefined for x == 0 and y <= 0; Microsoft documents inf for x == 0, y < 0 (llvmpipe returns 0)"; >
+technique PowOfZeroToNegativeIsInf < string Expected = "inf inf 0 0"; >
 { pass { PS4(PowOfZeroToNegativeIsInf); } }
+
+float4 PowX = {-2, 0, 0, 4};
+float4 PowY = {2, -1, 2, 0.5};
+float4 PowSpecialCasesVector() : SV_Target { return pow(PowX, PowY); }
+technique PowSpecialCasesVector < string Expected = "nan inf 0 2"; > { pass { PS4(PowSpecialCasesVector); } }
+
+float4 PowSpecialCasesMatrix() : SV_Target { float2x2 m = pow((float2x2)PowX, (float2x2)PowY); return float4(m[0], m[1]); }
+technique PowSpecialCasesMatrix < string Expected = "nan inf 0 2"; > { pass { PS4(PowSpecialCasesMatrix); } }
+
+// a base that cannot be negative (saturate, abs, x * x) can still be 0
+float4 PowOfNonNegativeToNegative() : SV_Target { return pow(saturate(PowX), PowY); }
+technique PowOfNonNegativeToNegative < string Expected = "0 inf 0 1"; > { pass { PS4(PowOfNonNegativeToNegative); } }
+
+float4 PowOfNonNegativeScalars() : SV_Target { return float4(pow(abs(Zero), -L.w), pow(saturate(Minus2), Minus2), pow(abs(Minus2), L.x), pow(Zero * Zero, Minus2)); }
+technique PowOfNonNegativeScalars < string Expected = "inf inf 4 inf"; > { pass { PS4(PowOfNonNegativeScalars); } }
+
+// a negative base to a power that cannot be negative, and one the shader reads
+float4 PowOfNegativeToVariable() : SV_Target { return float4(pow(Minus2, L.x), pow(Minus2, L.y), pow(PowX.x, 2.0), pow(L.x, L.x)); }
+technique PowOfNegativeToVariable < string Expected = "nan nan nan 4"; > { pass { PS4(PowOfNegativeToVariable); } }
+
+// where the base is proved positive, or non-negative with a positive power: GLSL's pow as it is
+float4 PowProvedInRange() : SV_Target { return float4(pow(saturate(L.y), 3), pow(max(Zero, 0.5), Minus2), pow(saturate(Zero), 2), pow(saturate(Zero) + 4, -L.y)); }
+technique PowProvedInRange < float4 Expected = {0.125, 4, 0, 0.5}; float RelTolerance = 1e-5; > { pass { PS4(PowProvedInRange); } }
+
+// constants, folded by the compiler with the same table
+float4 PowFolded() : SV_Target { return float4(pow(-2.0, 2.0), pow(0.0, -1.0), pow(0.0, 2.0), pow(4.0, 0.5)); }
+technique PowFolded < string Expected = "nan inf 0 2"; > { pass { PS4(PowFolded); } }
 
 float4 Sqrt() : COLOR { return sqrt(Roots); }
 technique Sqrt < float4 Expected = {1.41421354, 0.5, 1000, 0}; float RelTolerance = 1e-6; > { pass { PS3(Sqrt); } }

@@ -27,17 +27,49 @@ float4 FloatToIntImplicit() : SV_Target { int a = F.x; int b = F.y; int c = F.z;
 technique FloatToIntImplicit < float4 Expected = {-1, 1, 0, -2}; > { pass { PS4(FloatToIntImplicit); } }
 
 float4 FloatToIntClampsHigh() : SV_Target { int a = (int)Big.x; return float4(a >> 16, a & 0xFFFF, 0, 0); }
-technique FloatToIntClampsHigh < string XFail = "fxc emits GLSL int()/uint(), which leave NaN and out-of-range values undefined; Direct3D 10 (ftoi/ftou) clamps them and maps NaN to 0"; float4 Expected = {32767, 65535, 0, 0}; > { pass { PS4(FloatToIntClampsHigh); } }
+technique FloatToIntClampsHigh < float4 Expected = {32767, 65535, 0, 0}; > { pass { PS4(FloatToIntClampsHigh); } }
 
 float4 FloatToIntClampsLow() : SV_Target { int a = (int)Big.y; return float4(a >> 16, a & 0xFFFF, 0, 0); }
 // passes where the hardware conversion saturates (x86, NVIDIA), though GLSL leaves it undefined
 technique FloatToIntClampsLow < float4 Expected = {-32768, 0, 0, 0}; > { pass { PS4(FloatToIntClampsLow); } }
 
 float4 FloatToUintClamps() : SV_Target { uint a = (uint)Big.z; uint b = (uint)Big.w; return float4(a >> 16, a & 0xFFFF, b, 0); }
-technique FloatToUintClamps < string XFail = "fxc emits GLSL int()/uint(), which leave NaN and out-of-range values undefined; Direct3D 10 (ftoi/ftou) clamps them and maps NaN to 0"; float4 Expected = {65535, 65535, 0, 0}; > { pass { PS4(FloatToUintClamps); } }
+technique FloatToUintClamps < float4 Expected = {65535, 65535, 0, 0}; > { pass { PS4(FloatToUintClamps); } }
 
 float4 NanToIntIsZero() : SV_Target { float n = Zero / Zero; return float4((int)n, (uint)n, 0, 1); }
-technique NanToIntIsZero < string XFail = "fxc emits GLSL int()/uint(), which leave NaN and out-of-range values undefined; Direct3D 10 (ftoi/ftou) clamps them and maps NaN to 0"; float4 Expected = {0, 0, 0, 1}; > { pass { PS4(NanToIntIsZero); } }
+technique NanToIntIsZero < float4 Expected = {0, 0, 0, 1}; > { pass { PS4(NanToIntIsZero); } }
+
+// The edges: 2^31 - 1 and 2^32 - 1 are not floats; the floats next to them are 2^31 - 128 (kept),
+// 2^31 (clamped to 2^31 - 1), -2^31 (kept), -2^31 - 256 (clamped to -2^31); below 2^32, 2^32 - 256
+float4 Edges = {2147483520.0, 2147483648.0, -2147483648.0, -2147483904.0};
+float4 UintEdges = {4294967040.0, 4294967296.0, -0.5, 0.999};
+float4 FloatToIntEdges() : SV_Target { int4 i = (int4)Edges; return float4(i.x & 0xFFFF, i.y & 0xFFFF, i.z >> 16, i.w >> 16); }
+technique FloatToIntEdges < float4 Expected = {65408, 65535, -32768, -32768}; > { pass { PS4(FloatToIntEdges); } }
+
+float4 FloatToIntEdgesScalar() : SV_Target { int a = (int)Edges.x; int b = (int)Edges.y; int c = (int)Edges.z; int d = (int)Edges.w; return float4(a & 0xFFFF, b & 0xFFFF, c >> 16, d >> 16); }
+technique FloatToIntEdgesScalar < float4 Expected = {65408, 65535, -32768, -32768}; > { pass { PS4(FloatToIntEdgesScalar); } }
+
+float4 FloatToUintEdges() : SV_Target { uint4 u = (uint4)UintEdges; return float4(u.x & 0xFFFF, u.y & 0xFFFF, u.z, u.w); }
+technique FloatToUintEdges < float4 Expected = {65280, 65535, 0, 0}; > { pass { PS4(FloatToUintEdges); } }
+
+float4 FloatToUintEdgesScalar() : SV_Target { uint a = (uint)UintEdges.x; uint b = (uint)UintEdges.y; uint c = (uint)UintEdges.z; uint d = (uint)UintEdges.w; return float4(a & 0xFFFF, b >> 16, c, d); }
+technique FloatToUintEdgesScalar < float4 Expected = {65280, 65535, 0, 0}; > { pass { PS4(FloatToUintEdgesScalar); } }
+
+float4 InfinityToInt() : SV_Target { int a = (int)(1 / Zero); int b = (int)(-1 / Zero); uint c = (uint)(1 / Zero); uint d = (uint)(-1 / Zero); return float4(a >> 16, b >> 16, c & 0xFFFF, d); }
+technique InfinityToInt < float4 Expected = {32767, -32768, 65535, 0}; > { pass { PS4(InfinityToInt); } }
+
+float4 NanToIntVector() : SV_Target { float4 m = float4(Zero / Zero, G.x - 1.4, -(Zero / Zero), -F.w * 2.64); return (int4)m; }
+technique NanToIntVector < float4 Expected = {0, 2, 0, -7}; > { pass { PS4(NanToIntVector); } }
+
+float4 NanToUintVector() : SV_Target { float4 m = float4(Zero / Zero, G.x - 1.4, -(Zero / Zero), -F.w * 2.64); return (uint4)m; }
+technique NanToUintVector < float4 Expected = {0, 2, 0, 0}; > { pass { PS4(NanToUintVector); } }
+
+float4 FloatArgumentsOfIntConstructor() : SV_Target { int4 c = int4(Big.xy, Zero / Zero, G.x - 1.4); return float4(c.x >> 16, c.y >> 16, c.z, c.w); }
+technique FloatArgumentsOfIntConstructor < float4 Expected = {32767, -32768, 0, 2}; > { pass { PS4(FloatArgumentsOfIntConstructor); } }
+
+// constants, folded by the compiler with the same rule
+float4 FoldedFloatToIntClamps() : SV_Target { return float4((int)3e9 >> 16, (int)-3e9 >> 16, (uint)5e9 & 0xFFFF, (uint)-1.5 + (int)(0.0 / 0.0)); }
+technique FoldedFloatToIntClamps < float4 Expected = {32767, -32768, 65535, 0}; > { pass { PS4(FoldedFloatToIntClamps); } }
 
 float4 IntToFloat() : SV_Target { return (float4)I; }
 technique IntToFloat < float4 Expected = {-3, 0, 5, -2147483647}; > { pass { PS4(IntToFloat); } }

@@ -24,6 +24,21 @@ technique ShiftLeft < float4 Expected = {16, 4, -32768, 14}; > { pass { PS4(Shif
 float4 ShiftCountMasked() : SV_Target { return float4(One << Shift33, 8 >> Shift33, One << Shift32, (uint)High >> Shift32 >> 28); }
 technique ShiftCountMasked < float4 Expected = {2, 4, 1, 15}; > { pass { PS4(ShiftCountMasked); } }
 
+// Mesa masks shift counts itself (NIR's shifts read the low 5 bits), so these pass there with or
+// without fxc's mask; a driver whose shifts do not mask (a count >= 32 giving 0) fails them unmasked
+int4 Counts = {32, 33, 63, -1};
+float4 ShiftCountMaskedVector() : SV_Target { int4 r = (int4)1 << Counts; return float4(r.x, r.y, r.z >> 16, r.w >> 16); }
+technique ShiftCountMaskedVector < float4 Expected = {1, 2, -32768, -32768}; > { pass { PS4(ShiftCountMaskedVector); } }
+
+float4 ShiftRightCountMaskedVector() : SV_Target { uint4 u = (uint4)0x80000000 >> Counts; return float4(u.x >> 16, u.y >> 16, u.z, u.w); }
+technique ShiftRightCountMaskedVector < float4 Expected = {32768, 16384, 1, 1}; > { pass { PS4(ShiftRightCountMaskedVector); } }
+
+float4 ShiftAssignCountMasked() : SV_Target { int a = One; a <<= Shift33; int b = 64; b >>= Shift33; uint c = High; c >>= Shift32; return float4(a, b, c >> 28, 0); }
+technique ShiftAssignCountMasked < float4 Expected = {2, 32, 15, 0}; > { pass { PS4(ShiftAssignCountMasked); } }
+
+float4 ShiftConstantCountMasked() : SV_Target { return float4(One << 33, (One << 4) >> 34, One << -31, 0); }
+technique ShiftConstantCountMasked < float4 Expected = {2, 4, 2, 0}; > { pass { PS4(ShiftConstantCountMasked); } }
+
 float4 BitwiseAnd() : SV_Target { return X & Y; }
 technique BitwiseAnd < float4 Expected = {8, 2, 255, 15}; > { pass { PS4(BitwiseAnd); } }
 

@@ -20,6 +20,12 @@ ivec3 fxc_idiv(ivec3 a, ivec3 b)
     return q * sign(a) * sign(b);
 }
 
+ivec3 fxc_ftoi(vec3 x)
+{
+    ivec3 i = ivec3(clamp(mix(x, vec3(0.0), isnan(x)), -2147483648.0, 2147483520.0));
+    return i + ivec3(greaterThanEqual(x, vec3(2147483648.0))) * 127;
+}
+
 int fxc_idiv(int a, int b)
 {
     int q = abs(a) / abs(b);
@@ -56,7 +62,7 @@ void shade(Light l, vec3 n, out vec3 c, inout float count)
 
 vec4 PS(vec2 uv, float face, vec2 vpos)
 {
-    ivec3 q = fxc_idiv(ivec3(vec3(uv, face) * vec3(7.0)), ivec3(2));
+    ivec3 q = fxc_idiv(fxc_ftoi(vec3(uv, face) * vec3(7.0)), ivec3(2));
     int r = fxc_imod(q.x, 3);
     vec4 v = fxc_fmod(vec4(uv, -uv), vec4(0.3));
     bvec2 pick = greaterThan(uv, vec2(0.5));
