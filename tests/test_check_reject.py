@@ -613,6 +613,18 @@ CASES = [
      't.fx:1:9: error: array size must be positive, not -2 [array-size]\n'
      'float a[-2];\n'
      '        ^~\n'),
+    ('array_too_large_and_its_uses_not_errors_again',
+     'float4 a[8192][3]; float f() { return a[0][0].x + (float[70000])0; }',
+     "t.fx:1:10: error: 'float4[8192][3]' is too large: 98,304 components, where fxc's limit is 65,536 "
+     "(Direct3D holds at most 16,384 in a constant buffer or an indexable temporary array: 4,096 registers "
+     "of 4) [array-size]\n"
+     'float4 a[8192][3]; float f() { return a[0][0].x + (float[70000])0; }\n'
+     '         ^~~~\n'
+     "t.fx:1:58: error: 'float[70000]' is too large: 70,000 components, where fxc's limit is 65,536 "
+     "(Direct3D holds at most 16,384 in a constant buffer or an indexable temporary array: 4,096 registers "
+     "of 4) [array-size]\n"
+     'float4 a[8192][3]; float f() { return a[0][0].x + (float[70000])0; }\n'
+     '                                                         ^~~~~\n'),
     ('array_size_not_constant',
      'int n; float a[n];',
      't.fx:1:16: error: array size must be a constant expression [not-constant]\n'

@@ -25,7 +25,7 @@ import pytest
 
 from fxc import cli
 from fxc.diagnostics import render
-from fxc.pipeline import check_file, compile_source
+from fxc.pipeline import check_file, check_source, compile_source
 from fxc.source import MAX_FILE_BYTES
 from fxc.syntax.parser import MAX_DEPTH
 
@@ -197,6 +197,17 @@ def test_a_file_over_the_size_limit_is_refused_unread(tmp_path, capsys):
     assert cli.main(["check", str(tmp_path / "m.fx")]) == cli.EXIT_ERRORS
     err = capsys.readouterr().err
     assert f"{tmp_path / 'm.fx'}:2:12: error: cannot open include file \"huge.fx\": file too large" in err
+
+
+@pytest.mark.parametrize("decl", ["float a[2147483647] = (float[2147483647])0;", "float4 a[65536][65536] = 0.5;",
+                                  "S a[100000] = (S[100000])0;"])
+def test_a_huge_array_type_is_a_diagnostic_not_a_hang(decl):
+    """A value of a 2^31-element array (a cast of 0, a splat) was built element by element."""
+    r = check_source(f"struct S {{ float x, y; }};\nfloat4 PS() : COLOR {{ {decl} return 1; }}\n"
+                     "float4 VS(float4 p : POSITION) : POSITION { return p; }\n"
+                     "technique T { pass { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }",
+                     "t.fx")
+    assert [d.code for d in r.diags] == ["array-size"]
 
 
 # --------------------------------------------------------------------------- encodings and positions

@@ -24,6 +24,11 @@ from .values import scalar_cast
 
 _uid = itertools.count(1)
 
+# The most scalar components an array type may have.  Far above what any shader model can hold,
+# and low enough that a value of the type (a cast of 0, an initialiser) can be built: an input
+# declaring `(float[2147483647])0` ends in a diagnostic, not in a compile that never ends.
+MAX_ARRAY_COMPONENTS = 1 << 16
+
 VECTOR_SETS = ("xyzw", "rgba")
 
 
@@ -84,6 +89,10 @@ class Checker:
         self.fn: FunctionContext | None = None
         self.calls: dict[int, list[tuple[ir.FunctionDecl, Span | None]]] = {}  # caller uid -> callees
         self.loop_vars: set[int] = set()  # uids of variables declared in a for-loop's init
+        # names of variables whose declaration was an error: uses of them are not errors again,
+        # only counted (a statement that uses one is missing from the IR as if it were)
+        self.unusable: set[str] = set()
+        self.unusable_uses = 0
 
     # ------------------------------------------------------------------ diagnostics
 
@@ -222,6 +231,12 @@ class Checker:
                     self.error("array-size", f"array size must be positive, not {size}", d.span)
                     return None
             t = T.Array(t, size)
+            n = T.components(t) or size
+            if n > MAX_ARRAY_COMPONENTS:
+                self.error("array-size", f"'{t}' is too large: {n:,} components, where fxc's limit is "
+                           f"{MAX_ARRAY_COMPONENTS:,} (Direct3D holds at most 16,384 in a constant buffer or an "
+                           "indexable temporary array: 4,096 registers of 4)", d.span if d is not None else span)
+                return None
         return t
 
     def const_int(self, e: A.Expr, what: str) -> int | None:
@@ -303,13 +318,12 @@ class Checker:
         return "global"
 
     def global_declarator(self, modifiers, base: T.Type | None, dec: A.Declarator, span) -> None:
-        if base is None:
-            return
-        t = self.array_type(base, dec.dims, dec.init, dec.span)
-        if t is None:
-            return
+        t = None if base is None else self.array_type(base, dec.dims, dec.init, dec.span)
         if t == T.VOID:
             self.error("bad-type", f"variable '{dec.name}' cannot be void", dec.span)
+            t = None
+        if t is None:
+            self.unusable.add(dec.name)
             return
         storage = self.storage_of(modifiers, dec.init is not None)
         row_major = "row_major" in modifiers or ("column_major" not in modifiers and self.row_major_default)
@@ -482,13 +496,13 @@ class Checker:
         saved_scope, saved_fn = self.scope, self.fn
         self.scope, self.fn = scope, FunctionContext(decl)
         self.calls.setdefault(decl.uid, [])
-        errors_before = self.diags.error_count
+        errors_before = self.diags.error_count + self.unusable_uses
         body = self.block(f.body, new_scope=False)
         self.scope, self.fn = saved_scope, saved_fn
         if body is None:
             return
         # a statement that failed to check is missing from body: do not guess about returns then
-        if ret != T.VOID and self.diags.error_count == errors_before and not _always_returns(body):
+        if ret != T.VOID and self.diags.error_count + self.unusable_uses == errors_before and not _always_returns(body):
             self.error("missing-return", f"not all control paths of '{f.name}' return a value", f.span)
         group.bodies[decl.uid] = body
 
@@ -583,10 +597,11 @@ class Checker:
 
     def local(self, modifiers, base: T.Type, dec: A.Declarator, for_init: bool) -> ir.Local | None:
         t = self.array_type(base, dec.dims, dec.init, dec.span)
-        if t is None:
-            return None
         if t == T.VOID:
             self.error("bad-type", f"variable '{dec.name}' cannot be void", dec.span)
+            t = None
+        if t is None:
+            self.unusable.add(dec.name)
             return None
         if isinstance(t, (T.Texture, T.Sampler)) or isinstance(t, T.Object):
             self.error("bad-local", f"'{t}' variables must be global", dec.span)
@@ -782,6 +797,9 @@ class Checker:
     def expr_Name(self, e: A.Name):
         sym = self.scope.lookup(e.id)
         if sym is None:
+            if e.id in self.unusable:
+                self.unusable_uses += 1
+                return None   # its declaration's error says what is wrong
             if e.id in intrinsics.TABLE:
                 self.error("bad-expression", f"intrinsic '{e.id}' must be called", e.span)
             else:
