@@ -214,6 +214,8 @@ class Checker:
 
     def array_type(self, base: T.Type, dims: tuple, init: A.Expr | None, span: Span | None) -> T.Type | None:
         t = base
+        # t's components, counted as it grows (no recursion over 10,000 dimensions)
+        n = (T.components(base) or 1) if dims else 1
         for k, d in reversed(list(enumerate(dims))):
             if d is None:
                 size = None
@@ -231,7 +233,7 @@ class Checker:
                     self.error("array-size", f"array size must be positive, not {size}", d.span)
                     return None
             t = T.Array(t, size)
-            n = T.components(t) or size
+            n *= size
             if n > MAX_ARRAY_COMPONENTS:
                 self.error("array-size", f"'{t}' is too large: {n:,} components, where fxc's limit is "
                            f"{MAX_ARRAY_COMPONENTS:,} (Direct3D holds at most 16,384 in a constant buffer or an "
