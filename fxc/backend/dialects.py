@@ -21,6 +21,7 @@ class Dialect:
     texture_query_levels: bool = False
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
+    clip_z_zero_to_one: bool = False  # clip-space z in [0, w] as in Direct3D (Vulkan): no z remap
     vertex_id: str = "gl_VertexID"  # Vulkan GLSL names the vertex and instance index differently
     instance_id: str = "gl_InstanceID"
 
@@ -31,5 +32,5 @@ DIALECTS = {
     "es300": Dialect("es300", "#version 300 es", es=True, texture_gather=""),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, bit_builtins=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, texture_query_levels=True, derivative_control=True,
-                       mix_select_any=True, vertex_id="gl_VertexIndex", instance_id="gl_InstanceIndex"),
+                       mix_select_any=True, clip_z_zero_to_one=True, vertex_id="gl_VertexIndex", instance_id="gl_InstanceIndex"),
 }

@@ -156,9 +156,12 @@ class StageWriter(Emitter):
         for a in p.outputs_by_param.get("return", ()):
             self.write_output(a, f"fxc_result{_path(a.path)}")
         if p.stage == "vs":
-            # Direct3D clip space to GL's: y up in a target stored top row first, z from [0, w] to [-w, w]
+            # Direct3D clip space to GL's / Vulkan's: y negated, so that Direct3D's top row is the
+            # first row in memory (GL's bottom row, Vulkan's top row); z from [0, w] to GL's
+            # [-w, w], while Vulkan's clip space already has Direct3D's [0, w]
             self.line("gl_Position.y = -gl_Position.y;")
-            self.line("gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
+            if not self.d.clip_z_zero_to_one:
+                self.line("gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
         self.depth -= 1
         self.line("}")
 

@@ -7,7 +7,10 @@ Conventions (docs/reflection.md): the quad is given in Direct3D clip space, text
 framebuffer has the Direct3D top row first and is returned as it is stored.  SPIR-V made for
 Vulkan (fxc's glsl450 / spirv targets, glslang's HLSL front end with `--invert-y`) is drawn with
 clip control ZERO_TO_ONE, and its pixel shader's gl_FragCoord is made to count from that first
-row: Vulkan's viewport conventions, on GL.  Culling is off; GL_CCW is the front face.  The targets
+row: Vulkan's viewport conventions, on GL (fxc's Vulkan vertex shaders flip y and leave z in
+[0, w]).  Culling is off; GL_CCW is the front face (for the Vulkan modules that is
+VK_FRONT_FACE_CLOCKWISE: GL's window rows are Vulkan's framebuffer rows here, and Vulkan's winding
+formula has the opposite sign of GL's).  The targets
 are cleared to -9 (a case may choose another value) and the 32-bit float depth buffer to 1, and
 the depth test always passes, so the depth buffer holds what the pixel wrote.
 

@@ -14,10 +14,8 @@ float4 Vpos4PS(float4 vpos : VPOS) : COLOR { return float4(vpos.xy, 0, 1); }
 technique VposAsFloat4 < float4 Expected = {2, 1, 0, 1}; int2 Size = {4, 4}; int2 Pixel = {2, 1}; > { pass { PS3(Vpos4PS); } }
 
 float4 SvPositionPS(float4 pos : SV_Position) : SV_Target { return pos; }
-technique SvPositionPixelCentre < string XFail_glsl450 = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)"; string XFail_spirv = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)";
-    float4 Expected = {2.5, 1.5, 0.5, 1}; int2 Size = {4, 4}; int2 Pixel = {2, 1}; > { pass { PS4(SvPositionPS); } }
-technique SvPositionBottomRow < string XFail_glsl450 = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)"; string XFail_spirv = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)";
-    float4 Expected = {0.5, 3.5, 0.5, 1}; int2 Size = {4, 4}; int2 Pixel = {0, 3}; > { pass { PS4(SvPositionPS); } }
+technique SvPositionPixelCentre < float4 Expected = {2.5, 1.5, 0.5, 1}; int2 Size = {4, 4}; int2 Pixel = {2, 1}; > { pass { PS4(SvPositionPS); } }
+technique SvPositionBottomRow < float4 Expected = {0.5, 3.5, 0.5, 1}; int2 Size = {4, 4}; int2 Pixel = {0, 3}; > { pass { PS4(SvPositionPS); } }
 
 struct ShrinkOut { float4 pos : POSITION; float2 uv : TEXCOORD0; };
 ShrinkOut TopRightVS(float4 p : POSITION, float2 uv : TEXCOORD0) { ShrinkOut o; o.pos = float4(p.xy * 0.5 + 0.5, p.zw); o.uv = uv; return o; }
@@ -31,21 +29,17 @@ technique ClipSpaceXIsRight < float4 Expected = {-9, -9, -9, -9}; int2 Size = {4
 
 ShrinkOut HomogeneousVS(float4 p : POSITION, float2 uv : TEXCOORD0) { ShrinkOut o; o.pos = p * 2; o.uv = uv; return o; }
 float4 UvPS(float2 uv : TEXCOORD0) : COLOR { return float4(uv, 0, 1); }
-technique PerspectiveDivide < string XFail_glsl450 = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)"; string XFail_spirv = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)";
-    float4 Expected = {0.625, 0.375, 0, 1}; float ExpectedDepth = 0.5; int2 Size = {4, 4}; int2 Pixel = {2, 1}; >
+technique PerspectiveDivide < float4 Expected = {0.625, 0.375, 0, 1}; float ExpectedDepth = 0.5; int2 Size = {4, 4}; int2 Pixel = {2, 1}; >
 { pass { VertexShader = compile vs_3_0 HomogeneousVS(); PixelShader = compile ps_3_0 UvPS(); } }
 
-technique DepthFromPositionZ < string XFail_glsl450 = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)"; string XFail_spirv = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)";
-    float ExpectedDepth = 0.5; int2 Size = {2, 2}; > { pass { PS3(UvPS); } }
+technique DepthFromPositionZ < float ExpectedDepth = 0.5; int2 Size = {2, 2}; > { pass { PS3(UvPS); } }
 
 ShrinkOut DepthVS(float4 p : POSITION, float2 uv : TEXCOORD0) { ShrinkOut o; o.pos = float4(p.xy, 0.25, 1); o.uv = uv; return o; }
-technique DepthZeroToOne < string XFail_glsl450 = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)"; string XFail_spirv = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)";
-    float ExpectedDepth = 0.25; int2 Size = {2, 2}; >
+technique DepthZeroToOne < float ExpectedDepth = 0.25; int2 Size = {2, 2}; >
 { pass { VertexShader = compile vs_3_0 DepthVS(); PixelShader = compile ps_3_0 UvPS(); } }
 
 struct Pos4Out { float4 pos : SV_Position; float2 uv : TEXCOORD0; };
 Pos4Out DepthVS4(float4 p : POSITION, float2 uv : TEXCOORD0) { Pos4Out o; o.pos = float4(p.xy, 0.75, 1); o.uv = uv; return o; }
 float4 DepthPS4(float4 pos : SV_Position) : SV_Target { return float4(pos.z, pos.w, 0, 1); }
-technique SvPositionDepth < string XFail_glsl450 = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)"; string XFail_spirv = "fxc's Vulkan vertex shaders remap z from [0, w] to [-w, w] as for GL, but Vulkan's clip space already has Direct3D's [0, w]: depth comes out as 2z - 1 (z < 0.5 w is clipped)";
-    float4 Expected = {0.75, 1, 0, 1}; float ExpectedDepth = 0.75; >
+technique SvPositionDepth < float4 Expected = {0.75, 1, 0, 1}; float ExpectedDepth = 0.75; >
 { pass { SetVertexShader(CompileShader(vs_4_0, DepthVS4())); SetPixelShader(CompileShader(ps_4_0, DepthPS4())); } }

@@ -29,5 +29,4 @@ void main()
     v_TEXCOORD0 = vec4(fxc_uv, 0.0, 1.0);
     gl_Position = fxc_result;
     gl_Position.y = -gl_Position.y;
-    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
 }

@@ -40,5 +40,4 @@ void main()
     v_TEXCOORD0 = vec4(fxc_result.uv, 0.0, 1.0);
     v_TEXCOORD1 = vec4(fxc_result.dir, 1.0);
     gl_Position.y = -gl_Position.y;
-    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
 }
