@@ -998,3 +998,50 @@ def test_a_fill_mid_pass_leaves_the_pass_state_alone(tmp_path, ctx):
         store.release()
         fbo.release()
         target.release()
+
+
+# --------------------------------------------------------------------------- 1D textures as 2D, level counts
+
+FILL_1D = """
+float4 fill1d(float2 p : POSITION, float2 s : PSIZE) : COLOR { return float4(p.x, s.x, 0, 1); }
+texture Tex1 < string function = "fill1d"; int width = 8; string Format = "A32B32G32R32F"; >;
+sampler1D S1 = sampler_state { Texture = <Tex1>; };
+float4 PS(float2 uv : TEXCOORD0) : COLOR { return tex1D(S1, uv.x); }
+"""
+
+
+def test_a_1d_texture_as_2d_of_height_1_holds_the_1d_texels_and_levels(tmp_path, ctx):
+    from fxc.runtime import glraw
+
+    path = effect(tmp_path, FILL_1D)
+    result = compile_file(str(path), "es300")
+    assert result.ok, [d.message for d in result.diags]
+    s = result.reflection()["techniques"][0]["passes"][0]["samplers"][0]
+    assert (s["glsl_type"], s["texture_1d_as_2d"]) == ("sampler2D", True)
+    warnings = []
+    store = TextureStore(ctx, result.effect, tmp_path, warnings.append)
+    try:
+        flat = store.texture("Tex1", s["glsl_type"], s["texture_1d_as_2d"])
+        row = store.texture("Tex1", "sampler1D")
+        assert flat is not row and flat.size == (8, 1) and not warnings
+        want = gl_level(row, 0, (8, 4), target=0x0DE0)
+        np.testing.assert_allclose(want[:, 0], (np.arange(8) + 0.5) / 8, atol=1e-6)
+        np.testing.assert_array_equal(np.frombuffer(flat.read(), "f4").reshape(8, 4), want)
+        assert glraw.texture_levels(0, "2d", flat.glo) == glraw.texture_levels(0, "1d", row.glo) == 4
+    finally:
+        store.release()
+
+
+def test_texture_levels_counts_the_levels_gl_holds(ctx):
+    from fxc.runtime import glraw
+
+    full = ctx.texture((8, 2), 4)
+    full.build_mipmaps()
+    one = ctx.texture((8, 2), 4)           # never mipmapped: one level, whatever MAX_LEVEL says
+    capped = ctx.texture((16, 16), 4)
+    capped.build_mipmaps(0, 2)             # levels 0..2 of 5
+    try:
+        assert [glraw.texture_levels(1, "2d", t.glo) for t in (full, one, capped)] == [4, 1, 3]
+    finally:
+        for t in (full, one, capped):
+            t.release()

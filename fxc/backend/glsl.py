@@ -135,7 +135,8 @@ class Emitter:
         if isinstance(t, T.Void):
             return "void"
         if isinstance(t, T.Sampler):
-            return {None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D", "cube": "samplerCube"}[t.dim]
+            return self.sampler_type({None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D",
+                                      "cube": "samplerCube"}[t.dim])
         raise Unsupported(f"'{t}' values cannot be used here in GLSL")
 
     def decl(self, t: T.Type, name: str) -> str:
@@ -621,6 +622,8 @@ class Emitter:
         dims = {"tex1D": 1, "tex2D": 2, "tex3D": 3, "texCUBE": 3}
         n = next(v for k, v in dims.items() if name.startswith(k))
         sw = SWIZZLE[:n] if n > 1 else "x"
+        if n == 1 and self.one_d_as_2d(1):
+            return self.tex1d_as_2d(kind, s, args, a, p)
         if kind == "":
             return f"texture({s}, {a[1]})"
         if kind == "lod":
@@ -632,6 +635,19 @@ class Emitter:
                 return f"texture({s}, {p[1]}.xyz / {p[1]}.w)"
             return f"textureProj({s}, {a[1]})"
         return f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+
+    def tex1d_as_2d(self, kind: str, s: str, args, a, p) -> str:
+        """tex1D* on a 2D texture of height 1: v = 0.5, the row's centre (any filter and address
+        mode then reads that row alone, and v has no derivative: the same LOD as in 1D)."""
+        if kind == "":
+            return f"texture({s}, vec2({a[1]}, 0.5))"
+        if kind == "lod":
+            return f"textureLod({s}, vec2({p[1]}.x, 0.5), {p[1]}.w)"
+        if kind == "bias":
+            return f"texture({s}, vec2({p[1]}.x, 0.5), {p[1]}.w)"
+        if kind == "proj":
+            return f"texture({s}, vec2({p[1]}.x / {p[1]}.w, 0.5))"
+        return f"textureGrad({s}, vec2({a[1]}, 0.5), vec2({a[2]}, 0.0), vec2({a[3]}, 0.0))"
 
     def method(self, e: ir.MethodCall) -> str:
         text = self.texture_method(e)
@@ -653,6 +669,11 @@ class Emitter:
         s = glsl_name(b.name) if b is not None else glsl_name(tvar.name)
         name = e.name
         rest = a[1:] if svar is not None else a
+        if obj_t.dim == "1darray" and not self.d.texture_1d:
+            raise Unsupported(f"{self.d.name} has no 1D texture arrays ('{tvar.name}'); declare a Texture2DArray "
+                              f"of height 1", e.span)
+        if self.one_d_as_2d(obj_t.dim) and name != "GetDimensions":
+            return self.method_1d_as_2d(e, name, s, rest)
         if name == "Sample":
             return f"textureOffset({s}, {rest[0]}, {rest[1]})" if len(rest) > 1 else f"texture({s}, {rest[0]})"
         if name == "SampleLevel":
@@ -666,8 +687,7 @@ class Emitter:
                 f"textureGrad({s}, {', '.join(rest)})"
         if name in ("SampleCmp", "SampleCmpLevelZero"):
             n = T.components(e.args[1].type)
-            coord = f"vec{n + 1}({rest[0]}, {rest[1]})"
-            return f"textureLod({s}, {coord}, 0.0)" if name == "SampleCmpLevelZero" else f"texture({s}, {coord})"
+            return self.compare(name, s, f"vec{n + 1}({rest[0]}, {rest[1]})", rest[2] if len(rest) > 2 else None)
         if name == "Load":
             n = T.components(e.args[0].type)
             loc = self.expr(e.args[0], POSTFIX)
@@ -677,10 +697,92 @@ class Emitter:
             if len(a) > 1:
                 return f"texelFetchOffset({s}, {coord}, {loc}.{SWIZZLE[n - 1]}, {a[1]})"
             return f"texelFetch({s}, {coord}, {loc}.{SWIZZLE[n - 1]})"
+        if name == "GetDimensions":
+            return self.dimensions(e, s, b, a)
         if name == "Gather":
             self.need(self.d.texture_gather, e, "textureGather")
-            return f"textureGather({s}, {rest[0]})"
+            if len(rest) == 1:
+                return f"textureGather({s}, {rest[0]})"
+            offset = e.args[-1]
+            if not self.d.gather_dynamic_offset and not _constant_expression(offset):
+                raise Unsupported(f"a Gather offset that is not a constant expression needs GLSL 4.00 "
+                                  f"(textureGatherOffset with a variable offset), which {self.d.name} "
+                                  f"does not have; write the offset as a literal", offset.span or e.span)
+            return f"textureGatherOffset({s}, {rest[0]}, {rest[1]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    def compare(self, name: str, s: str, coord: str, offset: str | None) -> str:
+        """SampleCmp (implicit LOD) and SampleCmpLevelZero (level 0), with or without an offset."""
+        if name == "SampleCmpLevelZero":
+            return f"textureLodOffset({s}, {coord}, 0.0, {offset})" if offset else f"textureLod({s}, {coord}, 0.0)"
+        return f"textureOffset({s}, {coord}, {offset})" if offset else f"texture({s}, {coord})"
+
+    def method_1d_as_2d(self, e: ir.MethodCall, name: str, s: str, rest: list[str]) -> str:
+        """Texture1D methods on a 2D texture of height 1: v = 0.5 (see tex1d_as_2d), y offsets,
+        derivatives and texel rows 0."""
+        uv = f"vec2({rest[0]}, 0.5)"
+        if name == "Load":
+            loc = self.expr(e.args[0], POSTFIX)
+            fetch = f"ivec2({loc}.x, 0), {loc}.y"
+            return f"texelFetchOffset({s}, {fetch}, ivec2({rest[1]}, 0))" if len(rest) > 1 else f"texelFetch({s}, {fetch})"
+        if name == "Sample":
+            return f"textureOffset({s}, {uv}, ivec2({rest[1]}, 0))" if len(rest) > 1 else f"texture({s}, {uv})"
+        if name == "SampleLevel":
+            return f"textureLodOffset({s}, {uv}, {rest[1]}, ivec2({rest[2]}, 0))" if len(rest) > 2 else \
+                f"textureLod({s}, {uv}, {rest[1]})"
+        if name == "SampleBias":
+            return f"textureOffset({s}, {uv}, ivec2({rest[2]}, 0), {rest[1]})" if len(rest) > 2 else \
+                f"texture({s}, {uv}, {rest[1]})"
+        if name == "SampleGrad":
+            grads = f"{uv}, vec2({rest[1]}, 0.0), vec2({rest[2]}, 0.0)"
+            return f"textureGradOffset({s}, {grads}, ivec2({rest[3]}, 0))" if len(rest) > 3 else \
+                f"textureGrad({s}, {grads})"
+        if name in ("SampleCmp", "SampleCmpLevelZero"):
+            return self.compare(name, s, f"vec3({rest[0]}, 0.5, {rest[1]})",
+                                f"ivec2({rest[2]}, 0)" if len(rest) > 2 else None)
+        raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    def dimensions(self, e: ir.MethodCall, s: str, b, a: list[str]) -> str:
+        """GetDimensions: its out arguments assigned from textureSize (of the mip level asked
+        for, else 0) and the number of levels, in one comma expression (the call is void)."""
+        params = e.resolved.signature.params
+        lod = f"int({a[0]})" if params[0].name == "mip" else "0"
+        dim = e.obj.type.dim
+        size = f"textureSize({s})" if dim in ("2dms", "2dmsarray", "buffer") else f"textureSize({s}, {lod})"
+        extents = [q.name for q in params if q.direction == "out" and q.name not in ("levels", "samples")]
+        if len(extents) == 1 and self.one_d_as_2d(dim):
+            size = f"{size}.x"
+        parts = []
+        for q, x in zip(params, e.args):
+            if q.direction != "out":
+                continue
+            if q.name == "levels":
+                value = f"textureQueryLevels({s})" if self.d.texture_query_levels else levels_uniform(b.name)
+            elif q.name == "samples":
+                if not self.d.texture_samples:
+                    raise Unsupported(f"GetDimensions's sample count needs textureSamples (GLSL 4.50), which "
+                                      f"{self.d.name} does not have", e.span)
+                value = f"textureSamples({s})"
+            else:
+                value = size if len(extents) == 1 else f"{size}.{SWIZZLE[extents.index(q.name)]}"
+            while isinstance(x, ir.Convert):  # an out argument of another type: assigned in its own
+                x = x.operand
+            parts.append(f"{self.expr(x, ASSIGN)} = {self.type(x.type)}({value})")
+        return f"({', '.join(parts)})"
+
+    def sampler_type(self, glsl_type: str, name: str | None = None) -> str:
+        """The GLSL sampler type a dialect declares: where there is no sampler1D, a 1D texture is
+        a 2D texture of height 1 (the reflection says so, the runtime makes it so)."""
+        if self.d.texture_1d or "1D" not in glsl_type:
+            return glsl_type
+        if "1DArray" in glsl_type:
+            raise Unsupported(f"{self.d.name} has no 1D texture arrays{f' (sampler {name!r})' if name else ''}; "
+                              f"declare a Texture2DArray of height 1")
+        return glsl_type.replace("1D", "2D")
+
+    def one_d_as_2d(self, dim) -> bool:
+        """A Texture1D / sampler1D read through a 2D sampler of height 1 (dialects without 1D)."""
+        return dim == 1 and not self.d.texture_1d
 
     # ------------------------------------------------------------------ statements
 
@@ -784,7 +886,7 @@ class Emitter:
                     and n.args[0].var.uid == p.uid:
                 for prefix, t in (("texCUBE", "samplerCube"), ("tex3D", "sampler3D"), ("tex1D", "sampler1D")):
                     if n.name.startswith(prefix):
-                        return t
+                        return self.sampler_type(t)
         return "sampler2D"
 
     def function(self, fn: ir.Function) -> None:
@@ -806,3 +908,21 @@ def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str 
     except Unsupported as u:
         diags.error("unsupported", u.message, u.span or prog.entry.decl.span)
         return None
+
+
+def levels_uniform(binding_name: str) -> str:
+    """The int uniform that holds a texture's number of mip levels where GLSL cannot ask
+    (textureQueryLevels is GLSL 4.30): the runtime sets it, the reflection names it."""
+    return f"fxc_levels_{glsl_name(binding_name)}"
+
+
+def _constant_expression(x: ir.Expr) -> bool:
+    """Whether GLSL takes x as a constant expression: literals, `const` globals, and constructors,
+    swizzles and operators of them."""
+    for n in ir.walk(x):
+        if isinstance(n, ir.VarRef):
+            if n.var.storage != "const":
+                return False
+        elif not isinstance(n, (ir.Const, ir.Construct, ir.Convert, ir.Swizzle, ir.Unary, ir.Binary, ir.Conditional)):
+            return False
+    return True

@@ -96,7 +96,7 @@ def block_offsets(uniforms) -> dict[int, int]:
 
 
 def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, files: dict[str, str]) -> dict:
-    from .glsl import Emitter
+    from .glsl import Emitter, levels_uniform
     from .dialects import DIALECTS
 
     dialect = DIALECTS["glsl450" if target == "spirv" else target]
@@ -131,15 +131,20 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
             entry = samplers.get(b.name)
             if entry is None:
                 sampler_param = effect.parameter(b.sampler) if b.sampler else None
-                entry = {"glsl": glsl_name(b.name), "glsl_type": b.glsl_type, "sampler": b.sampler,
+                glsl_type = types.sampler_type(b.glsl_type, b.name)
+                entry = {"glsl": glsl_name(b.name), "glsl_type": glsl_type, "sampler": b.sampler,
                          "texture": b.texture,
                          "states": [state_json(s) for s in sampler_param.states] if sampler_param else [],
                          "stages": []}
+                if glsl_type != b.glsl_type:  # es300: a 1D texture read as a 2D texture of height 1
+                    entry["texture_1d_as_2d"] = True
                 if vulkan:
                     entry.update({"set": 0, "binding": b.binding + 1})
                 else:
                     entry["unit"] = b.binding
                 samplers[b.name] = entry
+            if b.levels and not dialect.texture_query_levels:
+                entry["levels"] = levels_uniform(b.name)
             entry["stages"].append(STAGE_NAMES[stage])
     inputs = []
     vs = programs.get("vs")

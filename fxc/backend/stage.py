@@ -6,12 +6,13 @@ from __future__ import annotations
 from ..semantic import ir
 from ..semantic import types as T
 from ..lower.program import Access
-from .glsl import ASSIGN, Emitter, Unsupported, float_literal
+from .glsl import ASSIGN, Emitter, Unsupported, float_literal, levels_uniform
 from .names import glsl_name
 
 _ES_PRECISION = ["precision highp float;", "precision highp int;", "precision highp sampler2D;",
                  "precision highp sampler3D;", "precision highp samplerCube;",
                  "precision highp sampler2DShadow;", "precision highp sampler2DArray;"]
+_ES_PRECISION_TYPES = {line.split()[2].rstrip(";") for line in _ES_PRECISION}
 
 
 class StageWriter(Emitter):
@@ -27,7 +28,11 @@ class StageWriter(Emitter):
         out = [self.d.version]
         out += [f"#extension {e} : require" for e in sorted(self.extensions)]
         if self.d.es:
+            # GLSL ES gives only sampler2D and samplerCube a default precision: the others this
+            # shader declares (integer samplers, ...) get one beyond the usual list
             out += _ES_PRECISION
+            declared = {self.sampler_type(b.glsl_type) for b in p.samplers.values()}
+            out += [f"precision highp {t};" for t in sorted(declared - _ES_PRECISION_TYPES)]
         out.append("")
         for st in p.structs:
             out.append(f"struct {self.type(st)}")
@@ -79,10 +84,10 @@ class StageWriter(Emitter):
         else:
             out += [f"uniform {self.decl(g.type, self.names[g.uid])};" for g in numeric]
         for b in p.samplers.values():
-            if self.d.es and "1D" in b.glsl_type:
-                raise Unsupported(f"{self.d.name} has no 1D textures (sampler '{b.name}')")
             layout = f"layout(set = 0, binding = {b.binding + 1}) " if self.d.explicit_bindings else ""
-            out.append(f"{layout}uniform {b.glsl_type} {glsl_name(b.name)};")
+            out.append(f"{layout}uniform {self.sampler_type(b.glsl_type, b.name)} {glsl_name(b.name)};")
+            if b.levels and not self.d.texture_query_levels:
+                out.append(f"uniform int {levels_uniform(b.name)};")
         if out:
             out.append("")
         return out

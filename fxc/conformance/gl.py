@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..runtime.context import gl
+from ..runtime import glraw
 from ..runtime import samplers as SP
 from . import textures as TX
 
@@ -208,6 +209,8 @@ class TextureBinding:
     uniform: str | None = None   # the GLSL sampler uniform to point at the unit (GLSL programs)
     texture: object = None       # a moderngl texture of the caller's, sampled as its own parameters
                                  # say, instead of a known texture behind Direct3D sampler states
+    levels: str | None = None    # the int uniform to set to the texture's mip level count (reflection)
+    one_d_as_2d: bool = False    # a 1D texture made a 2D texture of height 1 (es300: no sampler1D)
 
 
 @dataclass
@@ -272,6 +275,8 @@ class Renderer:
         GL = gl()
         name = int(GL.glGenTextures(1))
         data = TX.levels(kind)
+        if kind == "1d" and self.api == "es":  # no 1D textures: 2D ones of height 1 (reflection.md)
+            kind, data = "2d", [a[None] for a in data]
         if elem == "f":
             internal, fmt, typ, cast = GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, "f4"
         else:
@@ -313,6 +318,16 @@ class Renderer:
         self._textures[key] = (target, name)
         return target, name
 
+    def _kind(self, b: TextureBinding) -> str:
+        """The known texture a binding reads: a 1D one where the reflection says the sampler is a
+        2D one of height 1 standing for it."""
+        kind = TX.kind_of(b.glsl_type)
+        if b.one_d_as_2d:
+            if self.api != "es":
+                raise RenderError("a 1D texture as 2D of height 1 is the OpenGL ES targets' (es300) convention")
+            return "1d"
+        return kind
+
     def _bind_textures(self, bindings: list[TextureBinding]) -> list[int]:
         GL = gl()
         samplers = []
@@ -321,7 +336,7 @@ class Renderer:
                 b.texture.use(location=b.unit)
                 GL.glBindSampler(b.unit, 0)
                 continue
-            kind, elem = TX.kind_of(b.glsl_type), TX.element_kind(b.glsl_type)
+            kind, elem = self._kind(b), TX.element_kind(b.glsl_type)
             target, name = self._texture(kind, elem)
             GL.glActiveTexture(GL.GL_TEXTURE0 + b.unit)
             GL.glBindTexture(target, name)
@@ -456,6 +471,14 @@ class Renderer:
             vao = ctx.vertex_array(prog, content) if content else ctx.vertex_array(prog, [])
             fbo, colors, depth = self._targets(draw)
             samplers = self._bind_textures(draw.textures)
+            for b in draw.textures:
+                if b.levels and b.levels in prog:  # as an engine does: asks GL about the texture it bound
+                    name = b.texture.glo if b.texture is not None else \
+                        self._texture(self._kind(b), TX.element_kind(b.glsl_type))[1]
+                    kind = TX.kind_of(b.glsl_type)  # the GL texture's kind: a 1D one on ES is 2D
+                    prog[b.levels].value = glraw.texture_levels(b.unit, "2d" if kind == "depth" else kind, name)
+            GL = gl()
+            GL.glActiveTexture(GL.GL_TEXTURE0)
             vao.render(mode=5, vertices=4)  # TRIANGLE_STRIP
             out = self._read(fbo, colors, depth, draw)
             self._unbind(samplers)

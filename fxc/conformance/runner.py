@@ -103,7 +103,8 @@ def sampler_bindings(reflection: dict, technique: str, pass_name: str) -> list[S
         unit = s["unit"] if "unit" in s else s["binding"]
         dx10 = types.get(s["sampler"], "").startswith("Sampler") if s["sampler"] else True
         out.append(SamplerInfo(s["sampler"], s["texture"],
-                               TextureBinding(unit, s["glsl_type"], s["states"], dx10, s["glsl"])))
+                               TextureBinding(unit, s["glsl_type"], s["states"], dx10, s["glsl"],
+                                              levels=s.get("levels"), one_d_as_2d=s.get("texture_1d_as_2d", False))))
     return out
 
 

@@ -48,6 +48,7 @@ class SamplerBinding:
     sampler: str | None       # the effect's sampler parameter (DX9 sampler or DX10 SamplerState)
     texture: str | None       # the effect's texture parameter
     binding: int = 0
+    levels: bool = False      # GetDimensions asks for the texture's number of mip levels
 
 
 @dataclass

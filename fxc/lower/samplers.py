@@ -7,6 +7,8 @@ which sampler states each one stands for.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..effect import Effect, Ref
 from ..semantic import ir
 from ..semantic import types as T
@@ -68,11 +70,14 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                 if tvar is None:
                     continue
                 key = (tvar.uid, svar.uid if svar else None)
+                levels = n.name == "GetDimensions" and any(q.name == "levels" for q in n.resolved.signature.params)
                 if key in out:
+                    if levels and not out[key].levels:
+                        out[key] = replace(out[key], levels=True)
                     continue
                 dim = _TEXTURE_DIM.get(n.obj.type.dim, "2D")
                 shadow = "Shadow" if n.name.startswith("SampleCmp") else ""
                 name = f"{tvar.name}_{svar.name}" if svar else tvar.name
                 out[key] = SamplerBinding(name, f"{_prefix(n.obj.type)}sampler{dim}{shadow}",
-                                          svar.name if svar else None, tvar.name, len(out))
+                                          svar.name if svar else None, tvar.name, len(out), levels)
     return out

@@ -184,6 +184,28 @@ def read_depth(width: int, height: int):
     return np.frombuffer(buf, "f4").reshape(height, width).copy()
 
 
+# ------------------------------------------------------------------ texture queries
+
+TEXTURE_TARGETS = {"1d": 0x0DE0, "2d": 0x0DE1, "3d": 0x806F, "cube": 0x8513}  # GL_TEXTURE_1D ... CUBE_MAP
+
+
+def texture_levels(unit: int, kind: str, name: int) -> int:
+    """The number of mip levels of a texture (1d, 2d, 3d or cube), as Direct3D's GetDimensions
+    reports them and GLSL's textureQueryLevels would: the levels defined from the base level up to
+    the maximum one.  The texture is left bound to `unit`, which becomes the active unit."""
+    GL = gl()
+    target = TEXTURE_TARGETS[kind]
+    GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+    GL.glBindTexture(target, name)
+    face = GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X if kind == "cube" else target
+    base = int(GL.glGetTexParameteriv(target, GL.GL_TEXTURE_BASE_LEVEL))
+    top = int(GL.glGetTexParameteriv(target, GL.GL_TEXTURE_MAX_LEVEL))
+    n = 0
+    while base + n <= top and int(GL.glGetTexLevelParameteriv(face, base + n, GL.GL_TEXTURE_WIDTH)) > 0:
+        n += 1
+    return n
+
+
 # ------------------------------------------------------------------ census
 
 _KINDS = ("Texture", "Buffer", "Framebuffer", "Renderbuffer", "Program", "Shader", "VertexArray", "Sampler", "Query")

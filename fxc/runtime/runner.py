@@ -39,7 +39,7 @@ from . import states as S
 from .targets import COLOR_SEMANTIC, DEPTH_SEMANTIC, EffectTargets, SurfacePool, TargetError, target_specs
 from .dds import TextureError
 from .images import resolve_path
-from .textures import TextureStore
+from .textures import TextureStore, sampler_kind
 
 SCENE_EFFECT = Path(__file__).with_name("data") / "scene.fx"
 HOST_OVERRIDES = {"quadtexoffset": 0.0}   # parameter (lower case) -> value the host gives it
@@ -512,6 +512,8 @@ class EffectRunner:
             tex.use(location=unit)
             if s["glsl"] in prog:
                 prog[s["glsl"]].value = unit
+            if s.get("levels") and s["levels"] in prog:  # GetDimensions's level count where GLSL cannot ask (reflection.md)
+                prog[s["levels"]].value = glraw.texture_levels(unit, sampler_kind(s["glsl_type"]), tex.glo)
         mesh = self.quad if what == "Buffer" else self.mesh
         if self.profile and compiled is self.main:
             query = self.queries.get(key)
@@ -550,7 +552,7 @@ class EffectRunner:
                 self.targets.get(name).refresh_mipmaps()
                 self.dirty_mips.discard(name)
             return self.targets.get(name).texture
-        return compiled.textures.texture(name, s["glsl_type"])
+        return compiled.textures.texture(name, s["glsl_type"], s.get("texture_1d_as_2d", False))
 
     def _draw_mesh(self, compiled: _Compiled, prog, mesh: meshes.Mesh, info: dict) -> None:
         import moderngl

@@ -91,37 +91,40 @@ class TextureStore:
 
     # ------------------------------------------------------------------ textures
 
-    def texture(self, name: str | None, glsl_type: str):
-        """The GL texture of texture parameter `name` as a sampler of glsl_type reads it."""
-        kind = sampler_kind(glsl_type)
-        if (name, kind) not in self._textures:
-            self._textures[(name, kind)] = self._make(name, kind, glsl_type)
-        return self._textures[(name, kind)]
+    def texture(self, name: str | None, glsl_type: str, one_d_as_2d: bool = False):
+        """The GL texture of texture parameter `name` as a sampler of glsl_type reads it;
+        one_d_as_2d (the reflection's `texture_1d_as_2d`, dialects without sampler1D): a 1D
+        texture made a 2D texture of height 1."""
+        kind = "1d" if one_d_as_2d else sampler_kind(glsl_type)
+        key = (name, "1d-as-2d" if one_d_as_2d else kind)
+        if key not in self._textures:
+            self._textures[key] = self._make(name, kind, glsl_type, one_d_as_2d)
+        return self._textures[key]
 
-    def _make(self, name: str | None, kind: str, glsl_type: str):
+    def _make(self, name: str | None, kind: str, glsl_type: str, as_2d: bool = False):
         param = self.effect.parameter(name) if name else None
         if param is None:
             self.warn(f"a {glsl_type} sampler has no texture{f' (no parameter {name!r})' if name else ''}; "
                       "using a stand-in")
-            return self.stand_in(kind)
+            return self.stand_in(kind, as_2d)
         if glsl_type[:1] in "iu":
             self.warn(f"texture '{name}' is read as integers ({glsl_type}); files and fills hold colours, "
                       "so it is a stand-in")
-            return self.stand_in(kind)
+            return self.stand_in(kind, as_2d)
         if not self._kind_fits(param, kind):
-            return self.stand_in(kind)
+            return self.stand_in(kind, as_2d)
         resource, function = param.annotation("ResourceName") or param.annotation("name"), param.annotation("function")
         failure = None
         if resource is not None and isinstance(resource.value, str):
             try:
-                return self._upload(load_texture(resource.value, "2d" if kind == "1d" else kind, self.resolve), kind)
+                return self._upload(load_texture(resource.value, "2d" if kind == "1d" else kind, self.resolve), kind, as_2d=as_2d)
             except (TextureError, OSError) as e:
                 failure = f"texture '{name}': cannot load '{resource.value}' ({_reason(e)})"
         if function is not None and isinstance(function.value, str):
             data = self._procedural(param, function.value, kind)
-            return self.stand_in(kind) if data is None else self._upload(data, kind, generate=False)
+            return self.stand_in(kind, as_2d) if data is None else self._upload(data, kind, generate=False, as_2d=as_2d)
         self.warn(f"{failure or f'texture {name!r} has no ResourceName'}; using a stand-in")
-        return self.stand_in(kind)
+        return self.stand_in(kind, as_2d)
 
     def _kind_fits(self, param, kind: str) -> bool:
         """Whether the kind the annotations declare (if any) is one the sampler reads; warned if not."""
@@ -140,18 +143,19 @@ class TextureStore:
             return False
         return True
 
-    def stand_in(self, kind: str):
+    def stand_in(self, kind: str, as_2d: bool = False):
         """A visible magenta and black checkerboard (every face of a cube, every slice of a
         volume): a missing texture must not look right."""
-        if kind not in self._stand_ins:
+        key = "1d-as-2d" if as_2d else kind
+        if key not in self._stand_ins:
             n, square = (16, 4) if kind == "3d" else (64, 8)
             z, y, x = np.indices((n, n, n) if kind == "3d" else (1, n, n)) // square
             rgba = np.where(((x + y + z) % 2)[..., None] == 0, [255, 0, 255, 255], [0, 0, 0, 255]).astype(np.uint8)
             level = rgba if kind == "3d" else rgba[0]
             data = TextureData("cube" if kind == "cube" else "3d" if kind == "3d" else "2d",
                                [[level] * 6 if kind == "cube" else level])
-            self._stand_ins[kind] = self._upload(data, kind)
-        return self._stand_ins[kind]
+            self._stand_ins[key] = self._upload(data, kind, as_2d=as_2d)
+        return self._stand_ins[key]
 
     # ------------------------------------------------------------------ samplers
 
@@ -182,13 +186,17 @@ class TextureStore:
 
     # ------------------------------------------------------------------ GL upload
 
-    def _upload(self, data: TextureData, kind: str, generate: bool = True):
-        """A GL texture of data's levels; a single level gets a generated chain when `generate`."""
+    def _upload(self, data: TextureData, kind: str, generate: bool = True, as_2d: bool = False):
+        """A GL texture of data's levels; a single level gets a generated chain when `generate`;
+        a 1D one (each level's first row) as a 2D texture of height 1 when `as_2d`."""
         if data.srgb:
             data = _linear(data)
         ctx, levels, GL = self.ctx, data.levels, gl()
         wide = data.dtype == np.float32
         dtype = "f4" if wide else "f1"
+        if kind == "1d" and as_2d:
+            data = TextureData("2d", [lv[:1] for lv in levels])
+            kind, levels = "2d", data.levels
         if kind == "1d":
             tex = Texture1D(int(GL.glGenTextures(1)))
             self._write_levels(GL.GL_TEXTURE_1D, tex.glo, kind, [lv[0] for lv in levels], wide, 0, generate)

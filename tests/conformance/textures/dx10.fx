@@ -57,27 +57,23 @@ float4 LoadAtPixel(float4 pos : SV_Position) : SV_Target { return Grid.Load(int3
 technique LoadAtPixel < float4 Expected = {3, 1, 0, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 1}; > { pass { PS4(LoadAtPixel); } }
 
 float4 GetDimensions() : SV_Target { uint w, h; Grid.GetDimensions(w, h); return float4(w, h, 0, 0); }
-technique GetDimensions < string XFail = "fxc rejects GetDimensions (\"not supported by the GLSL back end\"); GLSL has textureSize and textureQueryLevels";
-    float4 Expected = {4, 4, 0, 0}; > { pass { PS4(GetDimensions); } }
+technique GetDimensions < float4 Expected = {4, 4, 0, 0}; > { pass { PS4(GetDimensions); } }
 
 float4 GetDimensionsMip() : SV_Target { uint w, h, levels; Grid.GetDimensions(1, w, h, levels); return float4(w, h, levels, 0); }
-technique GetDimensionsMip < string XFail = "fxc rejects GetDimensions (\"not supported by the GLSL back end\"); GLSL has textureSize and textureQueryLevels";
-    float4 Expected = {2, 2, 3, 0}; > { pass { PS4(GetDimensionsMip); } }
+technique GetDimensionsMip < float4 Expected = {2, 2, 3, 0}; > { pass { PS4(GetDimensionsMip); } }
 
 float4 GetDimensionsFloat() : SV_Target { float w, h; Grid.GetDimensions(w, h); return float4(w, h, 1 / w, 0); }
-technique GetDimensionsFloat < string XFail = "fxc rejects GetDimensions (\"not supported by the GLSL back end\"); GLSL has textureSize and textureQueryLevels";
-    float4 Expected = {4, 4, 0.25, 0}; > { pass { PS4(GetDimensionsFloat); } }
+technique GetDimensionsFloat < float4 Expected = {4, 4, 0.25, 0}; > { pass { PS4(GetDimensionsFloat); } }
 
 float4 GetDimensionsOthers() : SV_Target { uint a, b, c, d, e, f; Volume.GetDimensions(a, b, c); Env.GetDimensions(d, e); Row.GetDimensions(f); return float4(a * 100 + b * 10 + c, d, e, f); }
-technique GetDimensionsOthers < string XFail = "fxc rejects GetDimensions (\"not supported by the GLSL back end\"); GLSL has textureSize and textureQueryLevels";
-    float4 Expected = {444, 2, 2, 4}; > { pass { PS4(GetDimensionsOthers); } }
+technique GetDimensionsOthers < float4 Expected = {444, 2, 2, 4}; > { pass { PS4(GetDimensionsOthers); } }
 
 float4 Gather() : SV_Target { return Grid.Gather(Point, float2(0.5, 0.5) * One); }
 technique Gather < string XFail_es300 = "fxc emits textureGather, which GLSL ES 3.00 lacks (ES 3.10)";
     float4 Expected = {1, 2, 2, 1}; > { pass { SetVertexShader(CompileShader(vs_4_1, QuadVS4())); SetPixelShader(CompileShader(ps_4_1, Gather())); } }
 
 float4 GatherCorner() : SV_Target { return Grid.Gather(Point, float2(0.25, 0.25) * One, int2(1, 0)); }
-technique GatherCorner < string XFail = "fxc drops the offset argument of Gather (textureGather instead of textureGatherOffset)"; string XFail_es300 = "fxc emits textureGather, which GLSL ES 3.00 lacks (ES 3.10)";
+technique GatherCorner < string XFail_es300 = "fxc emits textureGather, which GLSL ES 3.00 lacks (ES 3.10)";
     float4 Expected = {1, 2, 2, 1}; > { pass { PS5(GatherCorner); } }
 
 float4 SampleCmp(float4 pos : SV_Position) : SV_Target { return float4(Shadow.SampleCmp(Less, float2(0.3, 0.6) * One, 0.5), Shadow.SampleCmp(Less, float2(0.3, 0.6) * One, 0.7), 0, 1); }
@@ -87,12 +83,10 @@ float4 SampleCmpLevelZero() : SV_Target { return float4(Shadow.SampleCmpLevelZer
 technique SampleCmpLevelZero < float4 Expected = {1, 0, 0, 1}; > { pass { PS4(SampleCmpLevelZero); } }
 
 float4 Sample1D() : SV_Target { return Row.Sample(Point, 0.9 * One); }
-technique Sample1D < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {3, 0, 0, 1}; > { pass { PS4(Sample1D); } }
+technique Sample1D < float4 Expected = {3, 0, 0, 1}; > { pass { PS4(Sample1D); } }
 
 float4 Load1D() : SV_Target { return Row.Load(int2(1, 1) * IOne); }
-technique Load1D < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {1, 0, 1, 1}; > { pass { PS4(Load1D); } }
+technique Load1D < float4 Expected = {1, 0, 1, 1}; > { pass { PS4(Load1D); } }
 
 float4 Sample3D() : SV_Target { return Volume.Sample(Point, float3(0.3, 0.6, 0.1) * One); }
 technique Sample3D < float4 Expected = {1, 2, 0, 0}; > { pass { PS4(Sample3D); } }
@@ -107,12 +101,10 @@ float4 SampleCubeLevel() : SV_Target { return Env.SampleLevel(Point, float3(0.5,
 technique SampleCubeLevel < float4 Expected = {3, 0, 0, 1}; > { pass { PS4(SampleCubeLevel); } }
 
 float4 LoadInt() : SV_Target { int4 t = IntGrid.Load(int3(2, 3, 0) * IOne); return t * 2; }
-technique LoadInt < string XFail_es300 = "fxc declares isampler2D / usampler2D without a precision (GLSL ES has no default precision for them): the driver rejects the shader";
-    float4 Expected = {4, 6, 0, 2}; > { pass { PS4(LoadInt); } }
+technique LoadInt < float4 Expected = {4, 6, 0, 2}; > { pass { PS4(LoadInt); } }
 
 float4 LoadUint() : SV_Target { uint4 t = UintGrid.Load(int3(3, 0, 1) - int3(2, 0, 0) * IOne); return t + 10; }
-technique LoadUint < string XFail_es300 = "fxc declares isampler2D / usampler2D without a precision (GLSL ES has no default precision for them): the driver rejects the shader";
-    float4 Expected = {11, 10, 11, 11}; > { pass { PS4(LoadUint); } }
+technique LoadUint < float4 Expected = {11, 10, 11, 11}; > { pass { PS4(LoadUint); } }
 
 float4 LoadSingleChannel() : SV_Target { float r = RedGrid.Load(int3(3, 2, 0) * IOne); return float4(r, 0, 0, 1); }
 technique LoadSingleChannel < float4 Expected = {3, 0, 0, 1}; > { pass { PS4(LoadSingleChannel); } }

@@ -84,24 +84,19 @@ float4 Tex2DGradLevel2() : COLOR { return tex2Dgrad(PointSampler, float2(0.3, 0.
 technique Tex2DGradLevel2 < float4 Expected = {0, 0, 2, 1}; > { pass { PS3(Tex2DGradLevel2); } }
 
 float4 Tex1D() : COLOR { return tex1D(RowSampler, 0.6 * One); }
-technique Tex1D < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {2, 0, 0, 1}; > { pass { PS3(Tex1D); } }
+technique Tex1D < float4 Expected = {2, 0, 0, 1}; > { pass { PS3(Tex1D); } }
 
 float4 Tex1DLod() : COLOR { return tex1Dlod(RowSampler, float4(0.6, 0, 0, 1) * One); }
-technique Tex1DLod < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {1, 0, 1, 1}; > { pass { PS3(Tex1DLod); } }
+technique Tex1DLod < float4 Expected = {1, 0, 1, 1}; > { pass { PS3(Tex1DLod); } }
 
 float4 Tex1DBias(float2 uv : TEXCOORD0) : COLOR { return tex1Dbias(RowSampler, float4(uv.x, 0, 0, 2)); }
-technique Tex1DBias < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {0, 0, 2, 1}; int2 Size = {4, 1}; int2 Pixel = {3, 0}; > { pass { PS3(Tex1DBias); } }
+technique Tex1DBias < float4 Expected = {0, 0, 2, 1}; int2 Size = {4, 1}; int2 Pixel = {3, 0}; > { pass { PS3(Tex1DBias); } }
 
 float4 Tex1DGrad() : COLOR { return tex1Dgrad(RowSampler, 0.9 * One, 0.5, 0); }
-technique Tex1DGrad < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {1, 0, 1, 1}; > { pass { PS3(Tex1DGrad); } }
+technique Tex1DGrad < float4 Expected = {1, 0, 1, 1}; > { pass { PS3(Tex1DGrad); } }
 
 float4 Tex1DProj() : COLOR { return tex1Dproj(RowSampler, float4(0.2, 0, 0, 0.25) * One); }
-technique Tex1DProj < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {3, 0, 0, 1}; > { pass { PS3(Tex1DProj); } }
+technique Tex1DProj < float4 Expected = {3, 0, 0, 1}; > { pass { PS3(Tex1DProj); } }
 
 float4 Tex3DPoint() : COLOR { return tex3D(VolumeSampler, float3(0.3, 0.6, 0.9) * One); }
 technique Tex3DPoint < float4 Expected = {1, 2, 3, 0}; > { pass { PS3(Tex3DPoint); } }
@@ -161,8 +156,7 @@ float4 Tex3DDerivativesForm() : COLOR { return tex3D(VolumeSampler, float3(0.3, 
 technique Tex3DDerivativesForm < float4 Expected = {1, 2, 3, 0}; > { pass { PS3(Tex3DDerivativesForm); } }
 
 float4 Tex1DDerivativesForm() : COLOR { return tex1D(RowSampler, 0.35 * One, 0.0, 0.0); }
-technique Tex1DDerivativesForm < string XFail_es300 = "OpenGL ES 3.0 has no 1D textures: fxc reports them unsupported for es300 (they could be 2D textures of height 1)";
-    float4 Expected = {1, 0, 0, 1}; > { pass { PS3(Tex1DDerivativesForm); } }
+technique Tex1DDerivativesForm < float4 Expected = {1, 0, 0, 1}; > { pass { PS3(Tex1DDerivativesForm); } }
 
 float4 Tex2DLodLinearLevel0() : COLOR { return tex2Dlod(LinearSampler, float4(0.625, 0.375, 0, 0) * One); }
 technique Tex2DLodLinearLevel0 < float4 Expected = {2, 1, 0, 1}; > { pass { PS3(Tex2DLodLinearLevel0); } }

@@ -1,0 +1,62 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DShadow;
+precision highp sampler2DArray;
+precision highp isampler2D;
+precision highp usampler2D;
+
+struct VSOut
+{
+    vec4 pos;
+    vec2 uv;
+};
+
+uniform sampler2DShadow ShadowMap_Less;
+uniform usampler2D UintGrid;
+uniform isampler2D IntGrid;
+uniform sampler2D Row;
+uniform sampler2D Row_Point;
+uniform samplerCube Env;
+uniform sampler3D Volume;
+uniform int fxc_levels_Volume;
+uniform sampler2D Grid;
+uniform int fxc_levels_Grid;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+vec4 PS(VSOut i)
+{
+    uint w;
+    uint h;
+    uint levels;
+    uint rw;
+    (w = uint(textureSize(Grid, int(1u)).x), h = uint(textureSize(Grid, int(1u)).y), levels = uint(fxc_levels_Grid));
+    float vw;
+    float vh;
+    float vd;
+    float vlevels;
+    (vw = float(textureSize(Volume, int(0u)).x), vh = float(textureSize(Volume, int(0u)).y), vd = float(textureSize(Volume, int(0u)).z), vlevels = float(fxc_levels_Volume));
+    uint cw;
+    uint ch;
+    (cw = uint(textureSize(Env, 0).x), ch = uint(textureSize(Env, 0).y));
+    (rw = uint(textureSize(Row, 0).x));
+    vec4 row = texture(Row_Point, vec2(i.uv.x, 0.5)) + textureOffset(Row_Point, vec2(i.uv.x, 0.5), ivec2(1, 0)) + textureLod(Row_Point, vec2(i.uv.x, 0.5), 1.0) + texture(Row_Point, vec2(i.uv.x, 0.5), 0.5) + textureGrad(Row_Point, vec2(i.uv.x, 0.5), vec2(0.25, 0.0), vec2(0.5, 0.0)) + texelFetchOffset(Row, ivec2(ivec2(i.pos.x, 0).x, 0), ivec2(i.pos.x, 0).y, ivec2(-1, 0));
+    ivec4 n = texelFetch(IntGrid, ivec3(1, 2, 0).xy, ivec3(1, 2, 0).z);
+    uvec4 u = texelFetch(UintGrid, ivec3(i.pos.xy, 0).xy, ivec3(i.pos.xy, 0).z);
+    float lit = textureOffset(ShadowMap_Less, vec3(i.uv, 0.5), ivec2(1, -1)) + textureLodOffset(ShadowMap_Less, vec3(i.uv, 0.5), 0.0, ivec2(0, 1));
+    return vec4(w + h + levels, vw + vh + vd + vlevels, cw + ch + rw, lit) + row + vec4(n) + vec4(u);
+}
+
+void main()
+{
+    VSOut fxc_i;
+    fxc_i.pos = vec4(gl_FragCoord.xyz, 1.0 / gl_FragCoord.w);
+    fxc_i.uv = v_TEXCOORD0.xy;
+    vec4 fxc_result = PS(fxc_i);
+    o_COLOR0 = fxc_result;
+}

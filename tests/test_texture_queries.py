@@ -1,0 +1,104 @@
+"""Texture queries and the texture kinds a dialect lacks, as the GLSL back end and the reflection
+give them: GetDimensions's level count (textureQueryLevels or a uniform the reflection names), the
+Gather offset, 1D textures as 2D of height 1 on es300, and the diagnostics where GLSL cannot follow.
+The values themselves are checked on the GPU by tests/conformance/textures (dx10.fx, dx9.fx)."""
+
+from __future__ import annotations
+
+import pytest
+
+from fxc.diagnostics import render_all
+from fxc.pipeline import compile_source
+
+VS = "void VS(float4 p : POSITION, out float4 o : SV_Position, inout float2 uv : TEXCOORD0) { o = p; }\n"
+
+
+def technique(ps: str, profile: str = "ps_5_0") -> str:
+    return (f"{VS}technique T {{ pass P {{ SetVertexShader(CompileShader(vs_4_0, VS())); "
+            f"SetPixelShader(CompileShader({profile}, {ps}())); }} }}\n")
+
+
+LEVELS = """Texture2D Grid;
+float4 PS(float2 uv : TEXCOORD0) : SV_Target { uint w, h, n; Grid.GetDimensions(0, w, h, n); return float4(w, h, n, 0); }
+"""
+
+
+def compiled(src: str, target: str):
+    r = compile_source(src, "t.fx", target)
+    assert r.ok, render_all(r.diags)
+    return r, r.reflection()["techniques"][0]["passes"][0]
+
+
+@pytest.mark.parametrize("target", ["glsl330", "es300"])
+def test_the_level_count_is_a_uniform_the_reflection_names(target):
+    r, rpass = compiled(LEVELS + technique("PS"), target)
+    grid = next(s for s in rpass["samplers"] if s["texture"] == "Grid")
+    assert grid["levels"] == "fxc_levels_Grid"
+    ps = r.passes[0].sources["ps"]
+    assert "uniform int fxc_levels_Grid;" in ps and "n = uint(fxc_levels_Grid)" in ps
+    assert "textureQueryLevels" not in ps
+
+
+@pytest.mark.parametrize("target", ["glsl450", "spirv"])
+def test_vulkan_asks_glsl_for_the_level_count(target):
+    r, rpass = compiled(LEVELS + technique("PS"), target)
+    assert all("levels" not in s for s in rpass["samplers"])
+    if target == "glsl450":
+        assert "n = uint(textureQueryLevels(Grid))" in r.passes[0].sources["ps"]
+
+
+def test_sizes_without_the_level_count_need_no_uniform():
+    src = "Texture2D Grid;\nfloat4 PS(float2 uv : TEXCOORD0) : SV_Target { float w, h; Grid.GetDimensions(w, h); return w / h; }\n"
+    r, rpass = compiled(src + technique("PS"), "glsl330")
+    assert "levels" not in rpass["samplers"][0]
+    assert "(w = float(textureSize(Grid, 0).x), h = float(textureSize(Grid, 0).y));" in r.passes[0].sources["ps"]
+
+
+GATHER = "Texture2D Grid; SamplerState P; int2 Off;\n"
+
+
+@pytest.mark.parametrize("target", ["glsl330", "glsl450"])
+def test_gather_keeps_its_offset(target):
+    src = GATHER + "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv, int2(1, -1)); }\n"
+    r, _ = compiled(src + technique("PS"), target)
+    assert "textureGatherOffset(Grid_P, uv, ivec2(1, -1))" in r.passes[0].sources["ps"]
+
+
+def test_a_variable_gather_offset_is_refused_where_glsl_wants_a_constant():
+    src = GATHER + "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv, Off); }\n"
+    r = compile_source(src + technique("PS"), "t.fx", "glsl330")
+    assert render_all(r.diags) == (
+        "t.fx:2:74: error: a Gather offset that is not a constant expression needs GLSL 4.00 "
+        "(textureGatherOffset with a variable offset), which glsl330 does not have; write the offset as a "
+        "literal [unsupported]\n"
+        "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv, Off); }\n"
+        "                                                                         ^~~\n")
+    r, _ = compiled(src + technique("PS"), "glsl450")
+    assert "textureGatherOffset(Grid_P, uv, Off)" in r.passes[0].sources["ps"]
+
+
+def test_es300_reads_a_1d_texture_as_a_2d_texture_of_height_1():
+    src = ("Texture1D Row; SamplerState P;\n"
+           "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Row.Sample(P, uv.x) + Row.Load(int2(1, 0)); }\n")
+    r, rpass = compiled(src + technique("PS", "ps_4_0"), "es300")
+    assert {(s["glsl"], s["glsl_type"], s.get("texture_1d_as_2d")) for s in rpass["samplers"]} == \
+        {("Row_P", "sampler2D", True), ("Row", "sampler2D", True)}
+    ps = r.passes[0].sources["ps"]
+    assert "texture(Row_P, vec2(uv.x, 0.5))" in ps and "texelFetch(Row, ivec2(ivec2(1, 0).x, 0), ivec2(1, 0).y)" in ps
+    r, rpass = compiled(src + technique("PS", "ps_4_0"), "glsl330")
+    assert all(s["glsl_type"] == "sampler1D" and "texture_1d_as_2d" not in s for s in rpass["samplers"])
+
+
+def test_es300_refuses_1d_texture_arrays_where_they_are_read():
+    src = "Texture1DArray Rows; SamplerState P;\nfloat4 PS(float2 uv : TEXCOORD0) : SV_Target { return Rows.Sample(P, uv); }\n"
+    r = compile_source(src + technique("PS", "ps_4_0"), "t.fx", "es300")
+    assert render_all(r.diags).startswith(
+        "t.fx:2:55: error: es300 has no 1D texture arrays ('Rows'); declare a Texture2DArray of height 1 [unsupported]\n")
+
+
+def test_es300_gives_integer_samplers_a_precision():
+    src = "Texture2D<int4> IG; Texture2D<uint4> UG;\nfloat4 PS(float2 uv : TEXCOORD0) : SV_Target { return IG.Load(int3(0, 0, 0)) + UG.Load(int3(0, 0, 0)); }\n"
+    r, _ = compiled(src + technique("PS", "ps_4_0"), "es300")
+    ps = r.passes[0].sources["ps"]
+    assert "precision highp isampler2D;" in ps and "precision highp usampler2D;" in ps
+    assert "isampler3D" not in ps
