@@ -102,3 +102,39 @@ def test_es300_gives_integer_samplers_a_precision():
     ps = r.passes[0].sources["ps"]
     assert "precision highp isampler2D;" in ps and "precision highp usampler2D;" in ps
     assert "isampler3D" not in ps
+
+
+BIAS = """texture Tex; float Blur = 1;
+sampler2D Biased = sampler_state { Texture = <Tex>; MipMapLodBias = 1.5; };
+sampler2D ByParam = sampler_state { Texture = <Tex>; MipMapLodBias = <Blur>; };
+float4 PS(float2 uv : TEXCOORD0) : COLOR
+{ return tex2D(Biased, uv) + tex2Dgrad(Biased, uv, ddx(uv), ddy(uv)) + tex2Dlod(Biased, float4(uv, 0, 1)) + tex2D(ByParam, uv); }
+void VS(float4 p : POSITION, out float4 o : POSITION, inout float2 uv : TEXCOORD0) { o = p; }
+technique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }
+"""
+
+
+def test_es300_writes_the_sampler_lod_bias_into_the_sampling_calls():
+    r = compile_source(BIAS, "t.fx", "es300")
+    assert r.ok, render_all(r.diags)
+    ps = r.passes[0].sources["ps"]
+    assert "texture(Biased, uv, 1.5)" in ps                                   # the bias argument
+    assert "textureGrad(Biased, uv, (dFdx(uv) * 2.828427), (dFdy(uv) * 2.828427))" in ps  # 2^1.5
+    assert "textureLod(Biased, vec4(uv, 0, 1).xy, (vec4(uv, 0, 1).w + 1.5))" in ps
+    assert "texture(ByParam, uv)" in ps
+    assert render_all(r.diags) == (
+        "t.fx:5:109: warning: es300 samplers have no LOD bias and MipMapLodBias = <Blur> of sampler 'ByParam' is "
+        "not a number fxc can write into the shader: it is not applied [lod-bias]\n"
+        "{ return tex2D(Biased, uv) + tex2Dgrad(Biased, uv, ddx(uv), ddy(uv)) + tex2Dlod(Biased, float4(uv, 0, 1)) "
+        "+ tex2D(ByParam, uv); }\n"
+        + " " * 108 + "^~~~~~~~~~~~~~~~~~\n"
+        "t.fx:3:54: note: MipMapLodBias is set here\n"
+        "sampler2D ByParam = sampler_state { Texture = <Tex>; MipMapLodBias = <Blur>; };\n"
+        + " " * 53 + "^~~~~~~~~~~~~~~~~~~~~~~\n")
+
+
+def test_desktop_gl_leaves_the_lod_bias_to_the_sampler():
+    r = compile_source(BIAS, "t.fx", "glsl330")
+    assert r.ok and not r.diags.items, render_all(r.diags)
+    ps = r.passes[0].sources["ps"]
+    assert "texture(Biased, uv)" in ps and "textureGrad(Biased, uv, dFdx(uv), dFdy(uv))" in ps

@@ -21,6 +21,7 @@ class Dialect:
     gather_dynamic_offset: bool = False  # textureGatherOffset takes a non-constant offset (GLSL 4.00)
     texture_query_levels: bool = False  # textureQueryLevels (GLSL 4.30); else a uniform per texture
     texture_samples: bool = False   # textureSamples (GLSL 4.50)
+    sampler_lod_bias: bool = True   # samplers have a LOD bias (else fxc adds it to the sampling calls)
     texture_1d: bool = True         # sampler1D exists (else 1D textures are 2D textures of height 1)
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
@@ -32,7 +33,8 @@ class Dialect:
 DIALECTS = {
     "glsl330": Dialect("glsl330", "#version 330 core",
                        packing="GL_ARB_shading_language_packing", texture_gather="GL_ARB_texture_gather"),
-    "es300": Dialect("es300", "#version 300 es", es=True, texture_gather="", texture_1d=False),
+    "es300": Dialect("es300", "#version 300 es", es=True, texture_gather="", sampler_lod_bias=False,
+                     texture_1d=False),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, bit_builtins=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, gather_dynamic_offset=True, texture_query_levels=True, texture_samples=True,
                        derivative_control=True,

@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import struct
 
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, Note
 from ..semantic import intrinsics, ir
 from ..semantic import types as T
 from ..semantic.types import Kind
@@ -622,32 +622,71 @@ class Emitter:
         dims = {"tex1D": 1, "tex2D": 2, "tex3D": 3, "texCUBE": 3}
         n = next(v for k, v in dims.items() if name.startswith(k))
         sw = SWIZZLE[:n] if n > 1 else "x"
+        how = {"": "implicit", "proj": "implicit"}.get(kind, kind)
+        bias = self.lod_bias(self.dx9_binding(args[0]), e, how)
+        w = f"{p[1]}.w" if bias is None or how == "implicit" else f"({p[1]}.w + {float_literal(bias)})"
+        if bias is not None and how == "grad":
+            a = [a[0], a[1], *(f"({x} * {_grad_scale(bias)})" for x in p[2:4])]
         if n == 1 and self.one_d_as_2d(1):
-            return self.tex1d_as_2d(kind, s, args, a, p)
-        if kind == "":
-            return f"texture({s}, {a[1]})"
-        if kind == "lod":
-            return f"textureLod({s}, {p[1]}.{sw}, {p[1]}.w)"
-        if kind == "bias":
-            return f"texture({s}, {p[1]}.{sw}, {p[1]}.w)"
-        if kind == "proj":
-            if name.startswith("texCUBE"):
-                return f"texture({s}, {p[1]}.xyz / {p[1]}.w)"
-            return f"textureProj({s}, {a[1]})"
-        return f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+            text = self.tex1d_as_2d(kind, s, a, p, w)
+        elif kind == "":
+            text = f"texture({s}, {a[1]})"
+        elif kind == "lod":
+            text = f"textureLod({s}, {p[1]}.{sw}, {w})"
+        elif kind == "bias":
+            text = f"texture({s}, {p[1]}.{sw}, {w})"
+        elif kind == "proj":
+            text = f"texture({s}, {p[1]}.xyz / {p[1]}.w)" if name.startswith("texCUBE") else f"textureProj({s}, {a[1]})"
+        else:
+            text = f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+        return _with_bias_argument(text, bias) if how == "implicit" else text
 
-    def tex1d_as_2d(self, kind: str, s: str, args, a, p) -> str:
+    def tex1d_as_2d(self, kind: str, s: str, a, p, w: str) -> str:
         """tex1D* on a 2D texture of height 1: v = 0.5, the row's centre (any filter and address
         mode then reads that row alone, and v has no derivative: the same LOD as in 1D)."""
         if kind == "":
             return f"texture({s}, vec2({a[1]}, 0.5))"
         if kind == "lod":
-            return f"textureLod({s}, vec2({p[1]}.x, 0.5), {p[1]}.w)"
+            return f"textureLod({s}, vec2({p[1]}.x, 0.5), {w})"
         if kind == "bias":
-            return f"texture({s}, vec2({p[1]}.x, 0.5), {p[1]}.w)"
+            return f"texture({s}, vec2({p[1]}.x, 0.5), {w})"
         if kind == "proj":
             return f"texture({s}, vec2({p[1]}.x / {p[1]}.w, 0.5))"
         return f"textureGrad({s}, vec2({a[1]}, 0.5), vec2({a[2]}, 0.0), vec2({a[3]}, 0.0))"
+
+    def dx9_binding(self, x: ir.Expr):
+        while isinstance(x, (ir.Convert, ir.Index)):
+            x = x.operand if isinstance(x, ir.Convert) else x.base
+        if isinstance(x, ir.VarRef) and x.var.storage == "global":
+            return self.p.samplers.get((x.var.uid, None))
+        return None  # a sampler parameter of a function: its states are the caller's
+
+    def lod_bias(self, b, e, how: str) -> float | None:
+        """The sampler's LOD bias (MipMapLodBias / MipLODBias) for the sampling call where the
+        dialect's samplers have none (OpenGL ES): the bias argument of an implicit-LOD call in a
+        fragment shader, added to an explicit bias or LOD, or gradients scaled by 2^bias
+        (_grad_scale).  A located warning where the call takes no bias (implicit LOD outside
+        fragment shaders) or the state names a parameter."""
+        st = b.lod_bias if b is not None else None
+        if self.d.sampler_lod_bias or st is None or how not in ("implicit", "bias", "lod", "grad"):
+            return None
+        where = Note(f"{st.name} is set here", st.span)
+        if not isinstance(st.value, (int, float)) or isinstance(st.value, bool):
+            self.warn("lod-bias", f"{self.d.name} samplers have no LOD bias and {st.name} = {st.text} of sampler "
+                      f"'{b.sampler}' is not a number fxc can write into the shader: it is not applied", e.span, where)
+            return None
+        if st.value == 0:
+            return None
+        if how == "implicit" and self.p.stage != "ps":
+            self.warn("lod-bias", f"{self.d.name} samplers have no LOD bias and implicit-LOD sampling outside a "
+                      f"fragment shader takes none: {st.name} = {st.text} of sampler '{b.sampler}' is not applied "
+                      f"here", e.span, where)
+            return None
+        return float(st.value)
+
+    def warn(self, code: str, message: str, span, *notes) -> None:
+        if self.diags is not None:
+            self.diags.warning(code, message, span, *notes)
 
     def method(self, e: ir.MethodCall) -> str:
         text = self.texture_method(e)
@@ -672,6 +711,18 @@ class Emitter:
         if obj_t.dim == "1darray" and not self.d.texture_1d:
             raise Unsupported(f"{self.d.name} has no 1D texture arrays ('{tvar.name}'); declare a Texture2DArray "
                               f"of height 1", e.span)
+        how = {"Sample": "implicit", "SampleCmp": "implicit", "SampleBias": "bias", "SampleLevel": "lod",
+               "SampleGrad": "grad"}.get(name)
+        bias = self.lod_bias(b, e, how) if how else None
+        if bias is not None and how in ("bias", "lod"):
+            rest = [rest[0], f"({rest[1]} + {float_literal(bias)})", *rest[2:]]
+        elif bias is not None and how == "grad":
+            rest = [rest[0], *(f"({x} * {_grad_scale(bias)})" for x in rest[1:3]), *rest[3:]]
+        text = self.sampling_method(e, name, s, b, a, rest)
+        return _with_bias_argument(text, bias) if how == "implicit" else text
+
+    def sampling_method(self, e: ir.MethodCall, name: str, s: str, b, a: list[str], rest: list[str]) -> str:
+        obj_t = e.obj.type
         if self.one_d_as_2d(obj_t.dim) and name != "GetDimensions":
             return self.method_1d_as_2d(e, name, s, rest)
         if name == "Sample":
@@ -908,6 +959,17 @@ def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str 
     except Unsupported as u:
         diags.error("unsupported", u.message, u.span or prog.entry.decl.span)
         return None
+
+
+def _grad_scale(bias: float) -> str:
+    """2^bias: gradients scaled by it give the LOD log2(rho) + bias, the bias a gradient sampling
+    function cannot take (the ratio of the axes, hence anisotropy, is unchanged)."""
+    return float_literal(2.0 ** bias)
+
+
+def _with_bias_argument(call: str, bias: float | None) -> str:
+    """`f(a, b)` as `f(a, b, bias)`: GLSL's implicit-LOD functions take the bias last."""
+    return call if bias is None else f"{call[:-1]}, {float_literal(bias)})"
 
 
 def levels_uniform(binding_name: str) -> str:

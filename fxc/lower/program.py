@@ -49,6 +49,7 @@ class SamplerBinding:
     texture: str | None       # the effect's texture parameter
     binding: int = 0
     levels: bool = False      # GetDimensions asks for the texture's number of mip levels
+    lod_bias: object = field(default=None, compare=False)  # the sampler's MipMapLodBias / MipLODBias state
 
 
 @dataclass

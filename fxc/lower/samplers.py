@@ -45,6 +45,12 @@ def _texture_of_sampler(effect: Effect, name: str) -> str | None:
     return None
 
 
+def _lod_bias(effect: Effect, sampler: str | None):
+    """The sampler's LOD bias state (D3D9 MipMapLodBias, D3D10 MipLODBias), if it sets one."""
+    p = effect.parameter(sampler) if sampler else None
+    return next((s for s in p.states if s.name in ("MipMapLodBias", "MipLODBias")), None) if p else None
+
+
 def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_name,
                      nodes=None) -> dict[tuple, SamplerBinding]:
     """nodes: a collect.BodyNodes, when the caller has walked the function bodies already."""
@@ -63,7 +69,8 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                 dim = _SAMPLER_DIM.get(st.dim) or next(
                     (d for prefix, d in _DIM_OF_CALL.items() if n.name.startswith(prefix)), "2D")
                 tex = _texture_of_sampler(effect, var.name)
-                out[key] = SamplerBinding(var.name, f"sampler{dim}", var.name, tex, len(out))
+                out[key] = SamplerBinding(var.name, f"sampler{dim}", var.name, tex, len(out),
+                                          lod_bias=_lod_bias(effect, var.name))
             elif isinstance(n, ir.MethodCall) and isinstance(n.obj.type, T.Texture):
                 tvar = _root_var(n.obj)
                 svar = _root_var(n.args[0]) if n.args and isinstance(n.args[0].type, T.Sampler) else None
@@ -79,5 +86,6 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                 shadow = "Shadow" if n.name.startswith("SampleCmp") else ""
                 name = f"{tvar.name}_{svar.name}" if svar else tvar.name
                 out[key] = SamplerBinding(name, f"{_prefix(n.obj.type)}sampler{dim}{shadow}",
-                                          svar.name if svar else None, tvar.name, len(out), levels)
+                                          svar.name if svar else None, tvar.name, len(out), levels,
+                                          _lod_bias(effect, svar.name if svar else None))
     return out

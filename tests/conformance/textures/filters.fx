@@ -22,6 +22,7 @@ SamplerState MinPointMagLinearMipPoint { Filter = MIN_POINT_MAG_LINEAR_MIP_POINT
 SamplerState MinLinearMagMipPoint { Filter = MIN_LINEAR_MAG_MIP_POINT; };
 SamplerState MinMagPointMipLinear { Filter = MIN_MAG_POINT_MIP_LINEAR; };
 SamplerState DefaultState { };
+SamplerState PointBias1 { Filter = MIN_MAG_MIP_POINT; MipLODBias = 1; };
 SamplerState MinLod1 { Filter = MIN_MAG_MIP_POINT; MinLOD = 1; };
 SamplerState MaxLod0 { Filter = MIN_MAG_MIP_POINT; MaxLOD = 0; };
 float One = 1;
@@ -66,9 +67,25 @@ float4 MaxMipLevelClamps(float2 uv : TEXCOORD0) : COLOR { return tex2D(MaxMip1, 
 technique MaxMipLevelClamps < float4 Expected = {1, 0, 1, 1}; int2 Size = {4, 4}; int2 Pixel = {2, 1}; > { pass { PS3(MaxMipLevelClamps); } }
 
 float4 LodBiasState(float2 uv : TEXCOORD0) : COLOR { return tex2D(Bias1, uv); }
-technique LodBiasState < float4 Expected = {1, 1, 1, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 2};
-    string XFail_es300 = "OpenGL ES has no sampler LOD bias, and fxc does not move MipMapLodBias into the shader"; >
+technique LodBiasState < float4 Expected = {1, 1, 1, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 2}; >
 { pass { PS3(LodBiasState); } }
+
+float4 LodBiasStateWithGradients(float2 uv : TEXCOORD0) : COLOR { return tex2Dgrad(Bias1, uv, ddx(uv), ddy(uv)); }
+technique LodBiasStateWithGradients < float4 Expected = {1, 1, 1, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 2}; >
+{ pass { PS3(LodBiasStateWithGradients); } }
+
+// MipLODBias: "offset from the calculated mipmap level" (D3D10_SAMPLER_DESC), added to SampleBias's
+// own bias; on a 4x4 target the 4x4 texture is read at LOD 0 before the biases, and at LOD 1 with
+// SampleGrad's gradients of half the texture (OpenGL ES has no sampler bias: fxc writes it into the
+// call, as a bias argument, added to the bias or LOD, or as gradients scaled by 2^bias)
+float4 MipLodBiasState(float2 uv : TEXCOORD0) : SV_Target { return Grid10.Sample(PointBias1, uv); }
+technique MipLodBiasState < float4 Expected = {1, 1, 1, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 2}; > { pass { PS4(MipLodBiasState); } }
+
+float4 MipLodBiasAndSampleBias(float2 uv : TEXCOORD0) : SV_Target { return Grid10.SampleBias(PointBias1, uv, 1); }
+technique MipLodBiasAndSampleBias < float4 Expected = {0, 0, 2, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 2}; > { pass { PS4(MipLodBiasAndSampleBias); } }
+
+float4 MipLodBiasAndGradients(float2 uv : TEXCOORD0) : SV_Target { return Grid10.SampleGrad(PointBias1, uv, float2(0.5, 0), float2(0, 0.5)); }
+technique MipLodBiasAndGradients < float4 Expected = {0, 0, 2, 1}; int2 Size = {4, 4}; int2 Pixel = {3, 2}; > { pass { PS4(MipLodBiasAndGradients); } }
 
 float4 AnisotropicMagnifiesLinearly() : COLOR { return tex2D(AnisotropicSampler, float2(0.4375, 0.625) * One); }
 technique AnisotropicMagnifiesLinearly < float4 Expected = {1.25, 2, 0, 1}; > { pass { PS3(AnisotropicMagnifiesLinearly); } }
