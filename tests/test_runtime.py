@@ -114,3 +114,25 @@ def test_resource_names_leading_out_of_the_effect_tree_are_refused(tmp_path):
     frame = runner.render()
     runner.release()
     assert tuple(frame.image[4, 4]) == (255, 255, 255, 255) and not frame.warnings
+
+
+LEVELS = """
+Texture2D Tex < string ResourceName = "t.png"; >;
+float4 PS(float4 p : SV_Position) : SV_Target
+{ uint w, h, levels; Tex.GetDimensions(1, w, h, levels); return float4(w, h, levels, 1); }
+float4 VS(float4 p : POSITION) : SV_Position { return p; }
+technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }
+"""
+
+
+def test_get_dimensions_reads_the_level_count_the_runtime_sets(tmp_path):
+    # glsl330 has no textureQueryLevels: the runtime sets the uniform the reflection names
+    Image.new("RGBA", (8, 4), (255, 0, 0, 255)).save(tmp_path / "t.png")
+    (tmp_path / "l.fx").write_text(LEVELS)
+    runner = EffectRunner(str(tmp_path / "l.fx"), size=(2, 2), mesh="quad", back_format="A32B32G32R32F")
+    try:
+        frame = runner.render()
+    finally:
+        runner.release()
+    assert not frame.warnings
+    assert frame.hdr[0, 0].tolist() == [4, 2, 4, 1]  # level 1 of 8x4; levels 8x4 .. 1x1

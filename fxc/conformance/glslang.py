@@ -277,7 +277,9 @@ def prepare(unit: A.TranslationUnit, effect, technique: str, pass_name: str, ref
             if len({(b.sampler, b.texture) for b in found}) != 1:
                 raise NoOpinion(f"glslang's sampler '{v.name}' matches no single fxc sampler")
             b = found[0].binding
-            textures.append(TextureBinding(v.binding, b.glsl_type, b.states, b.dx10))
+            # glslang's module reads a 1D texture as a sampler1D where fxc's es300 reads a 2D one
+            glsl_type = b.glsl_type.replace("2D", "1D") if b.one_d_as_2d else b.glsl_type
+            textures.append(TextureBinding(v.binding, glsl_type, b.states, b.dx10))
     program = SpirvProgram(vs.without_hlsl_functionality(), ps.without_hlsl_functionality(), attributes, blocks,
                            (shaders["vs"].entry.encode(), shaders["ps"].entry.encode()), zero_to_one=True)
     return Opinion(program, textures, texts)
