@@ -82,6 +82,10 @@ technique SampleCmp < float4 Expected = {1, 0, 0, 1}; > { pass { PS4(SampleCmp);
 float4 SampleCmpLevelZero() : SV_Target { return float4(Shadow.SampleCmpLevelZero(GreaterEqual, float2(0.9, 0.9) * One, 0.96875), Shadow.SampleCmpLevelZero(GreaterEqual, float2(0.9, 0.9) * One, 0.9), 0, 1); }
 technique SampleCmpLevelZero < float4 Expected = {1, 0, 0, 1}; > { pass { PS4(SampleCmpLevelZero); } }
 
+// the offset moves the compared texel from (1, 2), depth 0.59375, to (2, 2), depth 0.65625
+float4 SampleCmpOffset() : SV_Target { return float4(Shadow.SampleCmp(Less, float2(0.3, 0.6) * One, 0.62, int2(1, 0)), Shadow.SampleCmpLevelZero(Less, float2(0.3, 0.6) * One, 0.62, int2(1, 0)), Shadow.SampleCmp(Less, float2(0.3, 0.6) * One, 0.62), 1); }
+technique SampleCmpOffset < float4 Expected = {1, 1, 0, 1}; > { pass { PS4(SampleCmpOffset); } }
+
 float4 Sample1D() : SV_Target { return Row.Sample(Point, 0.9 * One); }
 technique Sample1D < float4 Expected = {3, 0, 0, 1}; > { pass { PS4(Sample1D); } }
 
