@@ -18,7 +18,7 @@ import struct
 from dataclasses import replace
 
 from ..dataclass_cache import dataclass
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, Note
 from ..semantic import intrinsics, ir, signs
 from ..semantic import types as T
 from ..semantic.fold import flatten
@@ -180,7 +180,8 @@ class Emitter:
         if isinstance(t, T.Void):
             return "void"
         if isinstance(t, T.Sampler):
-            return {None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D", "cube": "samplerCube"}[t.dim]
+            return self.sampler_type({None: "sampler2D", 1: "sampler1D", 2: "sampler2D", 3: "sampler3D",
+                                      "cube": "samplerCube"}[t.dim])
         raise Unsupported(f"'{t}' values cannot be used here in GLSL")
 
     def decl(self, t: T.Type, name: str, span=None) -> str:
@@ -909,17 +910,71 @@ class Emitter:
         dims = {"tex1D": 1, "tex2D": 2, "tex3D": 3, "texCUBE": 3}
         n = next(v for k, v in dims.items() if name.startswith(k))
         sw = SWIZZLE[:n] if n > 1 else "x"
+        how = {"": "implicit", "proj": "implicit"}.get(kind, kind)
+        bias = self.lod_bias(self.dx9_binding(args[0]), e, how)
+        w = f"{p[1]}.w" if bias is None or how == "implicit" else f"({p[1]}.w + {float_literal(bias)})"
+        if bias is not None and how == "grad":
+            a = [a[0], a[1], *(f"({x} * {_grad_scale(bias)})" for x in p[2:4])]
+        if n == 1 and self.one_d_as_2d(1):
+            text = self.tex1d_as_2d(kind, s, a, p, w)
+        elif kind == "":
+            text = f"texture({s}, {a[1]})"
+        elif kind == "lod":
+            text = f"textureLod({s}, {p[1]}.{sw}, {w})"
+        elif kind == "bias":
+            text = f"texture({s}, {p[1]}.{sw}, {w})"
+        elif kind == "proj":
+            text = f"texture({s}, {p[1]}.xyz / {p[1]}.w)" if name.startswith("texCUBE") else f"textureProj({s}, {a[1]})"
+        else:
+            text = f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+        return _with_bias_argument(text, bias) if how == "implicit" else text
+
+    def tex1d_as_2d(self, kind: str, s: str, a, p, w: str) -> str:
+        """tex1D* on a 2D texture of height 1: v = 0.5, the row's centre (any filter and address
+        mode then reads that row alone, and v has no derivative: the same LOD as in 1D)."""
         if kind == "":
-            return f"texture({s}, {a[1]})"
+            return f"texture({s}, vec2({a[1]}, 0.5))"
         if kind == "lod":
-            return f"textureLod({s}, {p[1]}.{sw}, {p[1]}.w)"
+            return f"textureLod({s}, vec2({p[1]}.x, 0.5), {w})"
         if kind == "bias":
-            return f"texture({s}, {p[1]}.{sw}, {p[1]}.w)"
+            return f"texture({s}, vec2({p[1]}.x, 0.5), {w})"
         if kind == "proj":
-            if name.startswith("texCUBE"):
-                return f"texture({s}, {p[1]}.xyz / {p[1]}.w)"
-            return f"textureProj({s}, {a[1]})"
-        return f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+            return f"texture({s}, vec2({p[1]}.x / {p[1]}.w, 0.5))"
+        return f"textureGrad({s}, vec2({a[1]}, 0.5), vec2({a[2]}, 0.0), vec2({a[3]}, 0.0))"
+
+    def dx9_binding(self, x: ir.Expr):
+        while isinstance(x, (ir.Convert, ir.Index)):
+            x = x.operand if isinstance(x, ir.Convert) else x.base
+        if isinstance(x, ir.VarRef) and x.var.storage == "global":
+            return self.p.samplers.get((x.var.uid, None))
+        return None  # a sampler parameter of a function: its states are the caller's
+
+    def lod_bias(self, b, e, how: str) -> float | None:
+        """The sampler's LOD bias (MipMapLodBias / MipLODBias) for the sampling call where the
+        dialect's samplers have none (OpenGL ES): the bias argument of an implicit-LOD call in a
+        fragment shader, added to an explicit bias or LOD, or gradients scaled by 2^bias
+        (_grad_scale).  A located warning where the call takes no bias (implicit LOD outside
+        fragment shaders) or the state names a parameter."""
+        st = b.lod_bias if b is not None else None
+        if self.d.sampler_lod_bias or st is None or how not in ("implicit", "bias", "lod", "grad"):
+            return None
+        where = Note(f"{st.name} is set here", st.span)
+        if not isinstance(st.value, (int, float)) or isinstance(st.value, bool):
+            self.warn("lod-bias", f"{self.d.name} samplers have no LOD bias and {st.name} = {st.text} of sampler "
+                      f"'{b.sampler}' is not a number fxc can write into the shader: it is not applied", e.span, where)
+            return None
+        if st.value == 0:
+            return None
+        if how == "implicit" and self.p.stage != "ps":
+            self.warn("lod-bias", f"{self.d.name} samplers have no LOD bias and implicit-LOD sampling outside a "
+                      f"fragment shader takes none: {st.name} = {st.text} of sampler '{b.sampler}' is not applied "
+                      f"here", e.span, where)
+            return None
+        return float(st.value)
+
+    def warn(self, code: str, message: str, span, *notes) -> None:
+        if self.diags is not None:
+            self.diags.warning(code, message, span, *notes)
 
     def method(self, e: ir.MethodCall) -> str:
         text = self.texture_method(e)
@@ -941,6 +996,23 @@ class Emitter:
         s = glsl_name(b.name) if b is not None else glsl_name(tvar.name)
         name = e.name
         rest = a[1:] if svar is not None else a
+        if obj_t.dim == "1darray" and not self.d.texture_1d:
+            raise Unsupported(f"{self.d.name} has no 1D texture arrays ('{tvar.name}'); declare a Texture2DArray "
+                              f"of height 1", e.span)
+        how = {"Sample": "implicit", "SampleCmp": "implicit", "SampleBias": "bias", "SampleLevel": "lod",
+               "SampleGrad": "grad"}.get(name)
+        bias = self.lod_bias(b, e, how) if how else None
+        if bias is not None and how in ("bias", "lod"):
+            rest = [rest[0], f"({rest[1]} + {float_literal(bias)})", *rest[2:]]
+        elif bias is not None and how == "grad":
+            rest = [rest[0], *(f"({x} * {_grad_scale(bias)})" for x in rest[1:3]), *rest[3:]]
+        text = self.sampling_method(e, name, s, b, a, rest)
+        return _with_bias_argument(text, bias) if how == "implicit" else text
+
+    def sampling_method(self, e: ir.MethodCall, name: str, s: str, b, a: list[str], rest: list[str]) -> str:
+        obj_t = e.obj.type
+        if self.one_d_as_2d(obj_t.dim) and name != "GetDimensions":
+            return self.method_1d_as_2d(e, name, s, rest)
         if name == "Sample":
             return f"textureOffset({s}, {rest[0]}, {rest[1]})" if len(rest) > 1 else f"texture({s}, {rest[0]})"
         if name == "SampleLevel":
@@ -954,8 +1026,7 @@ class Emitter:
                 f"textureGrad({s}, {', '.join(rest)})"
         if name in ("SampleCmp", "SampleCmpLevelZero"):
             n = T.components(e.args[1].type)
-            coord = f"vec{n + 1}({rest[0]}, {rest[1]})"
-            return f"textureLod({s}, {coord}, 0.0)" if name == "SampleCmpLevelZero" else f"texture({s}, {coord})"
+            return self.compare(name, s, f"vec{n + 1}({rest[0]}, {rest[1]})", rest[2] if len(rest) > 2 else None)
         if name == "Load":
             n = T.components(e.args[0].type)
             loc = self.expr(e.args[0], POSTFIX)
@@ -965,10 +1036,92 @@ class Emitter:
             if len(a) > 1:
                 return f"texelFetchOffset({s}, {coord}, {loc}.{SWIZZLE[n - 1]}, {a[1]})"
             return f"texelFetch({s}, {coord}, {loc}.{SWIZZLE[n - 1]})"
+        if name == "GetDimensions":
+            return self.dimensions(e, s, b, a)
         if name == "Gather":
             self.need(self.d.texture_gather, e, "textureGather")
-            return f"textureGather({s}, {rest[0]})"
+            if len(rest) == 1:
+                return f"textureGather({s}, {rest[0]})"
+            offset = e.args[-1]
+            if not self.d.gather_dynamic_offset and not _constant_expression(offset):
+                raise Unsupported(f"a Gather offset that is not a constant expression needs GLSL 4.00 "
+                                  f"(textureGatherOffset with a variable offset), which {self.d.name} "
+                                  f"does not have; write the offset as a literal", offset.span or e.span)
+            return f"textureGatherOffset({s}, {rest[0]}, {rest[1]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    def compare(self, name: str, s: str, coord: str, offset: str | None) -> str:
+        """SampleCmp (implicit LOD) and SampleCmpLevelZero (level 0), with or without an offset."""
+        if name == "SampleCmpLevelZero":
+            return f"textureLodOffset({s}, {coord}, 0.0, {offset})" if offset else f"textureLod({s}, {coord}, 0.0)"
+        return f"textureOffset({s}, {coord}, {offset})" if offset else f"texture({s}, {coord})"
+
+    def method_1d_as_2d(self, e: ir.MethodCall, name: str, s: str, rest: list[str]) -> str:
+        """Texture1D methods on a 2D texture of height 1: v = 0.5 (see tex1d_as_2d), y offsets,
+        derivatives and texel rows 0."""
+        uv = f"vec2({rest[0]}, 0.5)"
+        if name == "Load":
+            loc = self.expr(e.args[0], POSTFIX)
+            fetch = f"ivec2({loc}.x, 0), {loc}.y"
+            return f"texelFetchOffset({s}, {fetch}, ivec2({rest[1]}, 0))" if len(rest) > 1 else f"texelFetch({s}, {fetch})"
+        if name == "Sample":
+            return f"textureOffset({s}, {uv}, ivec2({rest[1]}, 0))" if len(rest) > 1 else f"texture({s}, {uv})"
+        if name == "SampleLevel":
+            return f"textureLodOffset({s}, {uv}, {rest[1]}, ivec2({rest[2]}, 0))" if len(rest) > 2 else \
+                f"textureLod({s}, {uv}, {rest[1]})"
+        if name == "SampleBias":
+            return f"textureOffset({s}, {uv}, ivec2({rest[2]}, 0), {rest[1]})" if len(rest) > 2 else \
+                f"texture({s}, {uv}, {rest[1]})"
+        if name == "SampleGrad":
+            grads = f"{uv}, vec2({rest[1]}, 0.0), vec2({rest[2]}, 0.0)"
+            return f"textureGradOffset({s}, {grads}, ivec2({rest[3]}, 0))" if len(rest) > 3 else \
+                f"textureGrad({s}, {grads})"
+        if name in ("SampleCmp", "SampleCmpLevelZero"):
+            return self.compare(name, s, f"vec3({rest[0]}, 0.5, {rest[1]})",
+                                f"ivec2({rest[2]}, 0)" if len(rest) > 2 else None)
+        raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    def dimensions(self, e: ir.MethodCall, s: str, b, a: list[str]) -> str:
+        """GetDimensions: its out arguments assigned from textureSize (of the mip level asked
+        for, else 0) and the number of levels, in one comma expression (the call is void)."""
+        params = e.resolved.signature.params
+        lod = f"int({a[0]})" if params[0].name == "mip" else "0"
+        dim = e.obj.type.dim
+        size = f"textureSize({s})" if dim in ("2dms", "2dmsarray", "buffer") else f"textureSize({s}, {lod})"
+        extents = [q.name for q in params if q.direction == "out" and q.name not in ("levels", "samples")]
+        if len(extents) == 1 and self.one_d_as_2d(dim):
+            size = f"{size}.x"
+        parts = []
+        for q, x in zip(params, e.args):
+            if q.direction != "out":
+                continue
+            if q.name == "levels":
+                value = f"textureQueryLevels({s})" if self.d.texture_query_levels else levels_uniform(b.name)
+            elif q.name == "samples":
+                if not self.d.texture_samples:
+                    raise Unsupported(f"GetDimensions's sample count needs textureSamples (GLSL 4.50), which "
+                                      f"{self.d.name} does not have", e.span)
+                value = f"textureSamples({s})"
+            else:
+                value = size if len(extents) == 1 else f"{size}.{SWIZZLE[extents.index(q.name)]}"
+            while isinstance(x, ir.Convert):  # an out argument of another type: assigned in its own
+                x = x.operand
+            parts.append(f"{self.expr(x, ASSIGN)} = {self.type(x.type)}({value})")
+        return f"({', '.join(parts)})"
+
+    def sampler_type(self, glsl_type: str, name: str | None = None) -> str:
+        """The GLSL sampler type a dialect declares: where there is no sampler1D, a 1D texture is
+        a 2D texture of height 1 (the reflection says so, the runtime makes it so)."""
+        if self.d.texture_1d or "1D" not in glsl_type:
+            return glsl_type
+        if "1DArray" in glsl_type:
+            raise Unsupported(f"{self.d.name} has no 1D texture arrays{f' (sampler {name!r})' if name else ''}; "
+                              f"declare a Texture2DArray of height 1")
+        return glsl_type.replace("1D", "2D")
+
+    def one_d_as_2d(self, dim) -> bool:
+        """A Texture1D / sampler1D read through a 2D sampler of height 1 (dialects without 1D)."""
+        return dim == 1 and not self.d.texture_1d
 
     # ------------------------------------------------------------------ integer and bool matrices
 
@@ -1240,7 +1393,7 @@ class Emitter:
                     and n.args[0].var.uid == p.uid:
                 for prefix, t in (("texCUBE", "samplerCube"), ("tex3D", "sampler3D"), ("tex1D", "sampler1D")):
                     if n.name.startswith(prefix):
-                        return t
+                        return self.sampler_type(t)
         return "sampler2D"
 
     def function(self, fn: ir.Function) -> None:
@@ -1262,3 +1415,32 @@ def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str 
     except Unsupported as u:
         diags.error("unsupported", u.message, u.span or prog.entry.decl.span)
         return None
+
+
+def _grad_scale(bias: float) -> str:
+    """2^bias: gradients scaled by it give the LOD log2(rho) + bias, the bias a gradient sampling
+    function cannot take (the ratio of the axes, hence anisotropy, is unchanged)."""
+    return float_literal(2.0 ** bias)
+
+
+def _with_bias_argument(call: str, bias: float | None) -> str:
+    """`f(a, b)` as `f(a, b, bias)`: GLSL's implicit-LOD functions take the bias last."""
+    return call if bias is None else f"{call[:-1]}, {float_literal(bias)})"
+
+
+def levels_uniform(binding_name: str) -> str:
+    """The int uniform that holds a texture's number of mip levels where GLSL cannot ask
+    (textureQueryLevels is GLSL 4.30): the runtime sets it, the reflection names it."""
+    return f"fxc_levels_{glsl_name(binding_name)}"
+
+
+def _constant_expression(x: ir.Expr) -> bool:
+    """Whether GLSL takes x as a constant expression: literals, `const` globals, and constructors,
+    swizzles and operators of them."""
+    for n in ir.walk(x):
+        if isinstance(n, ir.VarRef):
+            if n.var.storage != "const":
+                return False
+        elif not isinstance(n, (ir.Const, ir.Construct, ir.Convert, ir.Swizzle, ir.Unary, ir.Binary, ir.Conditional)):
+            return False
+    return True

@@ -34,5 +34,4 @@ void main()
     gl_Position = fxc_result.pos;
     v_TEXCOORD0 = vec4(fxc_result.uv, 0.0, 1.0);
     gl_Position.y = -gl_Position.y;
-    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
 }
