@@ -79,6 +79,11 @@ def test_generator_reaches_every_part_of_the_language():
                    "clip(", "sincos(", "technique10", "technique11", "SV_Target", "VPOS", "(St",
                    "float1 ", "row_major", "return ", "._m", "<<", "uniform float"]:
         assert needle in texts, needle
+    # integer and bool matrices: declared, written through a swizzle, compared, shifted, multiplied
+    for pattern in [r"\bint[234]x[234] \w+ =", r"\buint[234]x[234]\(", r"\bbool[234]x[234] \w+ =",
+                    r"\(\(int[234]x[234]\)", r"\w+\._m\d\d_m\d\d\w* [-+*/%&|^<>]?=", r"transpose\(",
+                    r"\bint[234]x[234] \w+\(", r"\bbool[234]x[234] U\w*|\buint[234]x[234] U\w*"]:
+        assert re.search(pattern, texts), pattern
     used = {name for name in re.findall(r"\b([a-zA-Z_]\w*)\(", texts)}
     intrinsics = {i.name for i in generate.catalogue()}
     assert len(intrinsics & used) >= 0.9 * len(intrinsics), sorted(intrinsics - used)
@@ -402,3 +407,64 @@ def test_campaign_bool_vertex_input_and_float3_vpos():
     r = compile_source(text, "t.fx", "glsl330")
     assert "layout(location = 1) in vec2 a_TEXCOORD0;" in r.passes[0].sources["vs"]
     assert "vec3((gl_FragCoord.xy - vec2(0.5)), 0.0)" in r.passes[0].sources["ps"]
+
+
+def test_campaign_double_argument_of_a_float_only_function():
+    """Found by a campaign (mut/4243/159): a mutant's `double4` vertex input reached `cos`, and
+    glsl450 wrote cos(dvec4), which GLSL does not have (its double built-ins are arithmetic,
+    rounding, geometric and matrix functions).  Such calls are made in float now, their
+    arguments and result converted; double built-ins (abs, fmod's trunc, ...) stay double."""
+    text = ("double4 D; double X;\n"
+            "float4 VS(double4 p : POSITION) : SV_Position { return cos((float4).5 % p) + pow(D, 2.0) + log10(X)"
+            " + ldexp(D, D) + atan2(D, p) + sin(X) * exp2(D.x) + lit(X, X, X) + degrees(D) + abs(D); }\n"
+            "float4 PS(float4 p : SV_Position) : SV_Target { return ddx(D) + fwidth(X); }\n"
+            "technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); "
+            "SetPixelShader(CompileShader(ps_5_0, PS())); } }\n")
+    assert_all_pass([Input("mut/4243/159", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+    vs = compile_source(text, "t.fx", "glsl450").passes[0].sources["vs"]
+    assert "dvec4(cos(vec4(fxc_fmod(" in vs and "double(sin(float(X)))" in vs and "abs(D)" in vs
+
+
+def test_flat_initialiser_of_an_integer_matrix_member():
+    """Found while probing integer matrices (the conformance case
+    matrices/intmatrix/IntMatrixMemberFromFlatList has its values): a struct's int2x2 member
+    filled from a flat initialiser list became `ivec2[2](a, b, c, d)`, not one row vector per
+    row; and a scalar member got the leaf's own type, `bool b` from `int(1)`."""
+    text = ("int I; struct SI { int2x2 m; bool b; };" + VS_PS.format(
+        body="SI s = { I, 1, 2, 3, false }; int2 w = int2(3, 4) * I; SI d = { uv, w, 1 };"
+             "return float4(s.m[1].x, d.m[0].y, d.m[1].x, d.b);", sm="3_0"))
+    assert_all_pass([Input("probe/int-matrix-member", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
+    ps = compile_source(text, "t.fx", "glsl330").passes[0].sources["ps"]
+    assert "SI s = SI(ivec2[2](ivec2(I, 1), ivec2(2, 3)), false);" in ps
+    assert "SI d = SI(ivec2[2](ivec2(uv.x, uv.y), ivec2(w.x, w.y)), bool(1));" in ps
+
+
+REFUSED_INTEGER_MATRICES = {
+    # fxc writes an integer or bool matrix as an array of rows and has no arrays of arrays
+    "local array": ("", "int2x2 a[2]; a[0] = 1; a[1] = 2; return a[1][0].x;"),
+    "initialised local array": ("", "bool2x3 a[2] = { (bool2x3)1, (bool2x3)0 }; return a[1][0].x;"),
+    "uniform array": ("uint3x2 U[2];", "return U[1][0].x;"),
+    "static array": ("static int2x2 G[2];", "return G[1][0].x;"),
+    "struct member array": ("struct S { int2x2 m[2]; };", "S s = (S)0; return s.m[1][0].x;"),
+    "parameter array": ("float f(int2x2 a[2]) { return a[1][0].x; }",
+                        "int2x2 a[2] = { (int2x2)1, (int2x2)2 }; return f(a);"),
+    # `++` / `--` of a whole one or of several elements at once
+    "postfix increment": ("", "int2x2 m = (int2x2)uv.x; m++; return m[0].x;"),
+    "prefix decrement": ("", "uint2x2 m = (uint2x2)uv.x; --m; return m[0].x;"),
+    "decrement as a value": ("", "int3x3 m = (int3x3)uv.x; int3x3 n = m--; return n[0].x;"),
+    "increment of a swizzle": ("", "int2x2 m = (int2x2)uv.x; m._m00_m11++; return m[0].x;"),
+}
+
+
+@pytest.mark.parametrize("name", REFUSED_INTEGER_MATRICES)
+def test_refused_integer_matrix_constructs_have_clean_diagnostics(name):
+    """What fxc refuses on purpose about integer and bool matrices (the generator leaves it
+    out): an error that points into the input, for each target, never an internal error."""
+    decls, body = REFUSED_INTEGER_MATRICES[name]
+    text = decls + VS_PS.format(body=body, sm="4_0")
+    for target in TARGETS:
+        o = judge(Input(f"refused/{name}", text, GENERATED_NAME, target), VALIDATOR)
+        assert o.verdict == "errors", f"{o.verdict}: {o.detail}"
+        errors = [d for d in compile_source(text, "t.fx", target).diags if d.severity.value == "error"]
+        assert len(errors) == 1 and errors[0].code == "unsupported", [d.message for d in errors]
+        assert errors[0].span is not None

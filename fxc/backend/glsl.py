@@ -75,6 +75,12 @@ class _Text(ir.Expr):
     text: str
 
 
+# HLSL intrinsics written with GLSL functions that have no double overloads (GLSL 4.00 gave
+# doubles the arithmetic, rounding, geometric and matrix functions only)
+_FLOAT_ONLY = frozenset({"acos", "asin", "atan", "atan2", "cos", "cosh", "sin", "sinh", "tan", "tanh", "exp",
+                         "exp2", "log", "log2", "log10", "pow", "degrees", "radians", "ldexp", "lit", "ddx",
+                         "ddy", "fwidth", "ddx_coarse", "ddx_fine", "ddy_coarse", "ddy_fine", "noise"})
+
 OP_NAMES = {"+": "add", "-": "sub", "*": "mul", "/": "div", "%": "mod", "<": "lt", ">": "gt", "<=": "le",
             ">=": "ge", "==": "eq", "!=": "ne", "&&": "and", "||": "or", "&": "band", "|": "bor",
             "^": "bxor", "<<": "shl", ">>": "shr", "!": "not", "~": "bnot"}
@@ -505,20 +511,23 @@ class Emitter:
             args = [self.expr(x, ASSIGN) if not T.is_flat_numeric(x.type) or x.type == el
                     else self.convert_text(self.expr(x, POSTFIX), x.type, el, x) for x, el in zip(leaves, elements)]
             return f"{self.type(e.type)}({', '.join(args)})"
-        comps: list[str] = []
+        comps: list[tuple[str, T.Type]] = []   # (GLSL text, scalar type)
         for x in leaves:
             n = T.components(x.type)
             if n == 1:
-                comps.append(self.convert_text(self.expr(x, POSTFIX), x.type, T.Scalar(x.type.kind)))
+                kind = T.Scalar(x.type.kind)
+                text = self.expr(x, POSTFIX)
+                comps.append((text if self.type(x.type) == self.type(kind) else self.convert_text(text, x.type, kind), kind))
                 continue
             if not isinstance(x, (ir.VarRef, ir.Const, ir.Swizzle, ir.FieldRef, ir.Index)):
                 raise Unsupported("this initialiser list splits a computed value across elements; "
                                   "use a temporary variable", x.span)
             base = self.expr(x, POSTFIX)
+            kind = T.Scalar(x.type.kind)
             if isinstance(x.type, T.Vector):
-                comps += [f"{base}.{SWIZZLE[k]}" for k in range(n)]
+                comps += [(f"{base}.{SWIZZLE[k]}", kind) for k in range(n)]
             else:
-                comps += [f"{base}[{r}][{c}]" for r in range(x.type.rows) for c in range(x.type.cols)]
+                comps += [(f"{base}[{r}][{c}]", kind) for r in range(x.type.rows) for c in range(x.type.cols)]
 
         def build(t: T.Type) -> str:
             if isinstance(t, T.Struct):
@@ -526,8 +535,15 @@ class Emitter:
             if isinstance(t, T.Array):
                 return f"{self.type(t)}({', '.join(build(t.element) for _ in range(t.size))})"
             n = T.components(t)
-            parts = [comps.pop(0) for _ in range(n)]
-            return parts[0] if isinstance(t, T.Scalar) else f"{self.type(t)}({', '.join(parts)})"
+            taken = [comps.pop(0) for _ in range(n)]
+            if isinstance(t, T.Scalar):   # (a vector's constructor converts its arguments itself)
+                text, kind = taken[0]
+                return text if self.type(kind) == self.type(t) else self.convert_text(text, kind, t)
+            parts = [text for text, _ in taken]
+            if rows_matrix(t):   # an array of rows: one row vector per row
+                rt = self.type(T.Vector(t.kind, t.cols))
+                parts = [f"{rt}({', '.join(parts[r * t.cols:(r + 1) * t.cols])})" for r in range(t.rows)]
+            return f"{self.type(t)}({', '.join(parts)})"
         return build(e.type)
 
     @staticmethod
@@ -624,6 +640,9 @@ class Emitter:
 
     def intrinsic(self, name: str, args, e) -> str:
         resolved = getattr(e, "resolved", None)
+        if self.d.doubles and name in _FLOAT_ONLY and any(T.kind_of(x.type) is Kind.DOUBLE for x in args) \
+                and resolved is not None and all(d == "in" for d in resolved.directions):
+            return self.intrinsic_in_float(name, args, e)
         if resolved is not None:
             self.refuse_matrix_swizzle_out(args, resolved.directions)
         if resolved is not None and self.converted_out_arguments(args, resolved.directions):
@@ -660,6 +679,16 @@ class Emitter:
                 return f"{self.type(e.type)}({', '.join(rows)})"
             return template.format(*a, **{f"p{k}": v for k, v in enumerate(p)})
         return self.intrinsic_helper(template[1:], args, a, e, p)
+
+    def intrinsic_in_float(self, name: str, args, e) -> str:
+        """A function GLSL has for floats only (sin, exp, pow, dFdx, ...) of doubles: computed in
+        float, its arguments and result converted (Direct3D has no double transcendentals)."""
+        def single(t: T.Type) -> T.Type:
+            return T.with_kind(t, Kind.FLOAT) if T.kind_of(t) is Kind.DOUBLE else t
+        fargs = tuple(ir.Convert(single(x.type), x) if single(x.type) != x.type else x for x in args)
+        ft = single(e.type)
+        text = self.intrinsic(name, fargs, replace(e, type=ft, args=fargs))
+        return text if ft == e.type else self.convert_text(text, ft, e.type)
 
     def intrinsic_helper(self, h: str, args, a, e, p) -> str:
         t0 = self.type(args[0].type) if args else ""
@@ -1139,5 +1168,8 @@ def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str 
     try:
         return StageWriter(prog, dialect, diags).write()
     except Unsupported as u:
-        diags.error("unsupported", u.message, u.span or prog.entry.decl.span)
+        span = u.span or prog.entry.decl.span
+        # a declaration every stage writes (a uniform, a struct) is refused once, not per stage
+        if not any(d.code == "unsupported" and d.message == u.message and d.span == span for d in diags):
+            diags.error("unsupported", u.message, span)
         return None

@@ -14,8 +14,13 @@ campaigns: an input is its seed) or `DrawChoices` (hypothesis's `draw`, so a fai
 shrinks).  `effects()` is the hypothesis strategy.
 
 What is generated is valid HLSL as Microsoft's compiler defines it, kept inside what fxc documents
-as supported: no one-row / one-column or integer matrices (GLSL has none), integer division by
-literals only, no recursion, out parameters written before anything else.
+as supported: no one-row / one-column matrices (GLSL has none), integer division by literals only,
+no recursion, out parameters written before anything else.  Integer and bool matrices (which fxc
+writes as arrays of row vectors) go wherever HLSL takes them -- operators, comparisons, logic,
+bitwise operators, conversions, casts, mul, transpose and the component-wise intrinsics, elements,
+rows and swizzles (read and written), parameters, returns, uniforms, struct fields -- except what
+fxc refuses with a located diagnostic on purpose: arrays of them (an array of arrays in GLSL) and
+`++` / `--` on a whole one (tests/test_fuzz.py checks those diagnostics).
 """
 
 from __future__ import annotations
@@ -153,15 +158,15 @@ def _generic_types(spec: str) -> list[T.Type]:
             out.append(T.Vector(k, 3))
         if shape == "V4":
             out.append(T.Vector(k, 4))
-        if shape in ("A", "M", "Q") and k.is_float:
+        if shape in ("A", "M") or shape == "Q" and k.is_float:
             out += [T.Matrix(k, r, c) for r in (2, 3, 4) for c in (2, 3, 4) if shape != "Q" or r == c]
     return out
 
 
 def _supported(t: T.Type) -> bool:
-    """A value type the GLSL back end has: no integer/bool matrices, no 1xN matrices."""
+    """A value type the GLSL back end has: no 1xN matrices."""
     if isinstance(t, T.Matrix):
-        return t.kind.is_float and t.rows > 1 and t.cols > 1
+        return t.rows > 1 and t.cols > 1
     return isinstance(t, (T.Scalar, T.Vector))
 
 
@@ -303,7 +308,7 @@ class Generator:
 
     def value_type(self, matrices: bool = True, bools: bool = True) -> T.Type:
         k = self.kind(bools)
-        shape = self.ch.weighted([(35, "s"), (45, "v"), (20 if matrices and k.is_float else 0, "m")])
+        shape = self.ch.weighted([(35, "s"), (45, "v"), ((20 if k.is_float else 14) if matrices else 0, "m")])
         if shape == "s":
             return T.Scalar(k)
         if shape == "v":
@@ -419,37 +424,70 @@ class Generator:
             return f"({s} {op} {self.expr(t, d)})" if self.ch.chance(50) else f"({self.expr(t, d)} {op} {s})"
         return f"({self.expr(t, d)} {op} {self.expr(t, d)})"
 
+    @staticmethod
+    def same_shape(t: T.Type, k: Kind) -> T.Type:
+        """A type of t's shape with components of kind k."""
+        if isinstance(t, T.Matrix):
+            return T.Matrix(k, t.rows, t.cols)
+        return T.Vector(k, t.size) if isinstance(t, T.Vector) else T.Scalar(k)
+
+    def operands(self, t: T.Matrix, d: int, kinds: Sequence[Kind] | None = None) -> tuple[str, str]:
+        """The two operands of a component-wise operator on matrices of type t: mostly of type
+        t, one of them sometimes a scalar (splatted) or a matrix of another component type (one
+        of `kinds`, else any the operator takes), converted."""
+        other = self.ch.weighted([(75, "same"), (15, "scalar"), (10, "kind")])
+        if other == "scalar":
+            odd = self.expr(T.Scalar(t.kind), d)
+        elif other == "kind":
+            odd = self.expr(self.same_shape(t, self.ch.pick(kinds) if kinds else self.kind(bools=t.kind is BOOL)), d)
+        else:
+            odd = self.expr(t, d)
+        return (odd, self.expr(t, d)) if self.ch.chance(50) else (self.expr(t, d), odd)
+
     def e_unary(self, t, d):
         if is_numeric(t) and t.kind is not UINT:
             return f"(-{self.expr(t, d)})" if self.ch.chance(85) else f"(+{self.expr(t, d)})"
-        if isinstance(t, (T.Scalar, T.Vector)) and t.kind is BOOL:
-            return f"(!{self.expr(t, d)})"
+        if isinstance(t, (T.Scalar, T.Vector, T.Matrix)) and t.kind is BOOL:
+            # `!` of a number is a comparison with 0, component-wise
+            src = t if self.ch.chance(70) else self.same_shape(t, self.kind())
+            return f"(!{self.expr(src, d)})"
         return None
 
     def e_bitwise(self, t, d):
-        if self.sm < 4 or isinstance(t, T.Matrix) or t.kind not in (INT, UINT):
+        if self.sm < 4 or t.kind not in (INT, UINT):
             return None
         op = self.ch.pick(["&", "|", "^", "<<", ">>", "~"])
         if op == "~":
             return f"(~{self.expr(t, d)})"
+        if isinstance(t, T.Matrix):
+            a, b = self.operands(t, d, (INT, UINT))
+            return f"({a} {op} {b})"
         return f"({self.expr(t, d)} {op} {self.expr(t, d)})"
 
     def e_compare(self, t, d):
-        if isinstance(t, T.Matrix) or t.kind is not BOOL:
+        if t.kind is not BOOL:
             return None
         k = self.kind(bools=True)
-        src = with_size(k, size(t))
+        src = self.same_shape(t, k)
         op = self.ch.pick(["==", "!="] if k is BOOL else ["<", ">", "<=", ">=", "==", "!="])
+        if isinstance(t, T.Matrix):
+            a, b = self.operands(src, d)
+            return f"({a} {op} {b})"
         return f"({self.expr(src, d)} {op} {self.expr(src, d)})"
 
     def e_logic(self, t, d):
-        if t != T.Scalar(BOOL):
-            return None
-        return f"({self.expr(t, d)} {self.ch.pick(['&&', '||'])} {self.expr(t, d)})"
+        if t == T.Scalar(BOOL):
+            return f"({self.expr(t, d)} {self.ch.pick(['&&', '||'])} {self.expr(t, d)})"
+        if isinstance(t, T.Matrix) and t.kind is BOOL:   # component-wise on matrices (HLSL 2018)
+            a, b = self.operands(t, d)
+            return f"({a} {self.ch.pick(['&&', '||'])} {b})"
+        return None
 
     def e_ternary(self, t, d):
         if isinstance(t, T.Vector) and self.ch.chance(30):
             cond = self.expr(T.Vector(BOOL, t.size), d)   # component-wise selection
+        elif isinstance(t, T.Matrix) and self.ch.chance(30):
+            cond = self.expr(T.Matrix(BOOL, t.rows, t.cols), d)
         else:
             cond = self.expr(T.Scalar(BOOL), d)
         return f"({cond} ? {self.expr(t, d)} : {self.expr(t, d)})"
@@ -477,11 +515,19 @@ class Generator:
 
     def e_cast(self, t, d):
         if isinstance(t, T.Matrix):
-            if self.ch.chance(50):
-                bigger = T.Matrix(t.kind, self.ch.integer(t.rows, 4), self.ch.integer(t.cols, 4))
+            how = self.ch.integer(0, 3)
+            if how == 0:   # the top-left corner of a bigger one, of any component type
+                k = t.kind if self.ch.chance(50) else self.kind()
+                bigger = T.Matrix(k, self.ch.integer(t.rows, 4), self.ch.integer(t.cols, 4))
                 return f"(({spell(t)}){self.expr(bigger, d)})"
-            return f"(({spell(t)}){self.expr(T.Scalar(self.ch.pick([FLOAT, HALF, INT])), d)})"
+            if how == 1:   # another component type, same shape
+                return f"(({spell(t)}){self.expr(self.same_shape(t, self.kind()), d)})"
+            if how == 2 and t.rows * t.cols <= 4:   # a vector of as many components
+                return f"(({spell(t)}){self.expr(T.Vector(self.kind(), t.rows * t.cols), d)})"
+            return f"(({spell(t)}){self.expr(T.Scalar(self.ch.pick([FLOAT, HALF, INT, UINT, BOOL])), d)})"
         n = size(t)
+        if isinstance(t, T.Vector) and n in (4,) and self.ch.chance(15):   # a 2x2 matrix's components
+            return f"(({spell(t)}){self.expr(T.Matrix(self.kind(), 2, 2), d)})"
         how = self.ch.integer(0, 2)
         if how == 0:   # another component type, same shape
             return f"(({spell(t)}){self.expr(with_size(self.kind(), n), d)})"
@@ -501,7 +547,7 @@ class Generator:
         return f"({self.expr(src, d)}).{self.swizzle(have, n)}"
 
     def e_matrix_access(self, t, d):
-        if not isinstance(t, (T.Scalar, T.Vector)) or not t.kind.is_float:
+        if not isinstance(t, (T.Scalar, T.Vector)):
             return None
         n = size(t)
         if n == 1 and self.ch.chance(50):
@@ -524,9 +570,12 @@ class Generator:
         return f"({self.expr(m, d)})[{self.ch.integer(0, m.rows - 1)}]"
 
     def e_mul(self, t, d):
-        if not is_numeric(t) or not t.kind.is_float or (isinstance(t, T.Vector) and t.size == 1):
+        if not is_numeric(t) or (isinstance(t, T.Vector) and t.size == 1):
             return None   # (a float1 would need a one-column matrix, which GLSL has not)
         k = t.kind
+        if not isinstance(t, T.Scalar) and self.ch.chance(15):   # a scalar times a vector or matrix
+            s, x = self.expr(T.Scalar(k), d), self.expr(t, d)
+            return f"mul({s}, {x})" if self.ch.chance(50) else f"mul({x}, {s})"
         if isinstance(t, T.Matrix):
             inner = self.ch.integer(2, 4)
             return f"mul({self.expr(T.Matrix(k, t.rows, inner), d)}, {self.expr(T.Matrix(k, inner, t.cols), d)})"
@@ -682,11 +731,28 @@ class Generator:
         if isinstance(t, T.Vector) and self.ch.chance(40):
             n = self.ch.integer(1, t.size)
             return f"{v.name}.{self.swizzle(t.size, n, distinct=True)}", with_size(t.kind, n)
-        if isinstance(t, T.Matrix) and self.ch.chance(40):
-            if self.ch.chance(50):
-                return f"{v.name}[{self.ch.integer(0, t.rows - 1)}]", T.Vector(t.kind, t.cols)
-            return f"{v.name}._m{self.ch.integer(0, t.rows - 1)}{self.ch.integer(0, t.cols - 1)}", T.Scalar(t.kind)
+        if isinstance(t, T.Matrix) and self.ch.chance(50):
+            return self.matrix_part(v.name, t)
         return v.name, t
+
+    def matrix_part(self, name: str, t: T.Matrix, several: bool = True) -> tuple[str, T.Type]:
+        """A row, an element or (`several`) a swizzle of distinct elements of matrix variable
+        `name`: an l-value."""
+        how = self.ch.integer(0, 4 if several else 3)
+        if how == 0:
+            return f"{name}[{self.ch.integer(0, t.rows - 1)}]", T.Vector(t.kind, t.cols)
+        if how == 1:
+            return f"{name}[{self.ch.integer(0, t.rows - 1)}][{self.ch.integer(0, t.cols - 1)}]", T.Scalar(t.kind)
+        if how == 2:
+            return f"{name}._m{self.ch.integer(0, t.rows - 1)}{self.ch.integer(0, t.cols - 1)}", T.Scalar(t.kind)
+        if how == 3:
+            return f"{name}[{self.ch.integer(0, t.rows - 1)}].{self.swizzle(t.cols, 1)}", T.Scalar(t.kind)
+        cells = [(r, c) for r in range(t.rows) for c in range(t.cols)]
+        n = self.ch.integer(2, 4)
+        picked = [cells.pop(self.ch.integer(0, len(cells) - 1)) for _ in range(n)]
+        if self.ch.chance(50):
+            return f"{name}." + "".join(f"_m{r}{c}" for r, c in picked), T.Vector(t.kind, n)
+        return f"{name}." + "".join(f"_{r + 1}{c + 1}" for r, c in picked), T.Vector(t.kind, n)
 
     def s_assign(self, depth):
         target = self.lvalue()
@@ -694,22 +760,35 @@ class Generator:
             return None
         text, t = target
         if is_numeric(t) and self.ch.chance(30):
-            ops = ["+=", "-=", "*="] + (["/="] if t.kind.is_float else [])
-            if self.sm >= 4 and t.kind in (INT, UINT) and not isinstance(t, T.Matrix):
+            ops = ["+=", "-=", "*="] + (["/="] if t.kind.is_float else ["/=", "%="])
+            if self.sm >= 4 and t.kind in (INT, UINT):
                 ops += ["&=", "|=", "^=", "<<=", ">>="]
             op = self.ch.pick(ops)
-            rhs = self.expr(t if self.ch.chance(70) else T.Scalar(t.kind), self.MAX_DEPTH - 1)
+            if op in ("/=", "%=") and t.kind in (INT, UINT):   # integer division by literals only
+                divisor = self.ch.pick(_DIVISORS)
+                return [f"{text} {op} {divisor if t.kind is INT else divisor.lstrip('-') + 'u'};"]
+            if isinstance(t, T.Matrix) and self.ch.chance(15):   # converted to the target's type
+                bitwise = op in ("&=", "|=", "^=", "<<=", ">>=")
+                rhs_t = self.same_shape(t, self.ch.pick([INT, UINT]) if bitwise else self.kind(bools=False))
+            else:
+                rhs_t = t if self.ch.chance(70) else T.Scalar(t.kind)
+            rhs = self.expr(rhs_t, self.MAX_DEPTH - 1)
             return [f"{text} {op} {rhs};"]
         return [f"{text} = {self.expr(t, self.MAX_DEPTH - 1)};"]
 
     def s_incdec(self, depth):
-        targets = [v for v in self.visible() if v.writable and isinstance(v.type, (T.Scalar, T.Vector))
+        """`++` / `--` of a variable, or of one row or element of a matrix (fxc refuses them on
+        a whole integer matrix and on several elements at once)."""
+        targets = [v for v in self.visible() if v.writable and isinstance(v.type, (T.Scalar, T.Vector, T.Matrix))
                    and v.type.kind in (FLOAT, INT, UINT, HALF)]
         if not targets:
             return None
         v = self.ch.pick(targets)
+        text = v.name
+        if isinstance(v.type, T.Matrix):
+            text, _ = self.matrix_part(v.name, v.type, several=False)
         op = self.ch.pick(["++", "--"])
-        return [f"{v.name}{op};" if self.ch.chance(50) else f"{op}{v.name};"]
+        return [f"{text}{op};" if self.ch.chance(50) else f"{op}{text};"]
 
     def s_if(self, depth):
         cond = self.expr(T.Scalar(BOOL) if self.ch.chance(80) else T.Scalar(self.kind()), 2)  # scalar: HLSL's rule

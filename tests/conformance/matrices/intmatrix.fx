@@ -101,3 +101,20 @@ technique IntMatrixSignClamp < float4 Expected = {1, -1, 2, 2}; > { pass { PS4(I
 
 float4 MatrixBitCasts() : SV_Target { int2x2 b = asint(F22); bool2x2 n = isnan(F22); return float4(asfloat(b)[0], n[1]); }
 technique MatrixBitCasts < float4 Expected = {1.7, -1.7, 0, 0}; > { pass { PS4(MatrixBitCasts); } }
+
+// An initialiser list fills a struct's members component by component, in order, converting each
+// component to its member's type (a nonzero int is true).
+struct IntMatrixAndBool { int2x2 m; bool b; };
+float4 IntMatrixMemberFromFlatList() : SV_Target { IntMatrixAndBool s = { IM[1], 1, 2 * I, 0 }; int2 w = int2(3, 4) * I; IntMatrixAndBool t = { -I, 5, w, 7 }; return float4(s.m[0].y, s.m[1].x, t.m[1].y, s.b + t.b * 2); }
+technique IntMatrixMemberFromFlatList < float4 Expected = {4, 1, 4, 2}; > { pass { PS4(IntMatrixMemberFromFlatList); } }
+
+// A compound assignment computes `m op x` in the operands' common type, then converts it back
+// to m's type: a float result is truncated towards zero.
+float4 IntMatrixCompoundWithFloat() : SV_Target { int2x2 m = IM; m *= 1.5; int2x2 n = IM; n += F22; return float4(m[0].y, m[1].x, n[0].x, n[1].y); }
+technique IntMatrixCompoundWithFloat < float4 Expected = {-3, 4, 2, 3}; > { pass { PS4(IntMatrixCompoundWithFloat); } }
+
+// An out / inout argument of another matrix type is converted in and back out.
+void SetIntMatrix(out int2x2 m) { m = IM * 2; }
+void NegateIntMatrix(inout int2x2 m) { m = -m; }
+float4 IntMatrixOutArgumentConverted() : SV_Target { float2x2 f; SetIntMatrix(f); float2x2 g = F22; NegateIntMatrix(g); return float4(f[0].y, f[1].x, g[0].x, g[1].x); }
+technique IntMatrixOutArgumentConverted < float4 Expected = {-4, 6, -1, -2}; > { pass { PS4(IntMatrixOutArgumentConverted); } }
