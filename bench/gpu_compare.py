@@ -686,6 +686,9 @@ def target_row(data: dict | None) -> list[str]:
     other = data["summary"].get("chain")
     if judged != "chain" and other and other["total_ratio"] is not None:
         text += f"; against the plain HLSL (arguments as uniforms) {other['total_ratio']:.3f}"
+    if data.get("fxc_glsl") != fxc_glsl_digest():
+        status = (f"{status} at fxc {data['fxc'].split()[0]}, whose GLSL differs from today's: "
+                  "**to be measured again**")
     return [name, f"{text}; {where}", status]
 
 
@@ -855,7 +858,7 @@ def run(chain_dir: Path, effects: list[Path], size, frames: int, backend: str = 
             "llvmpipe": "llvmpipe" in renderer.lower(), "size": list(size), "frames": frames,
             "chain": {k: manifest[k] for k in ("made", "tools", "glslang", "spirv_cross")},
             "variants": manifest["variants"], "judged": JUDGED if JUDGED in variants else variants[0],
-            "stale": [], "rows": []}
+            "stale": [], "fxc_glsl": fxc_glsl_digest(effects), "rows": []}
     for path in effects:
         chain = manifest["effects"].get(path.stem)
         if chain is None:
@@ -868,6 +871,19 @@ def run(chain_dir: Path, effects: list[Path], size, frames: int, backend: str = 
         data["rows"] += measure_effect(path, chain, chain_dir, variants, size, frames, ctx)
     data["summary"] = {v: summary(data["rows"], v) for v in variants}
     return data
+
+
+def fxc_glsl_digest(effects: list[Path] | None = None) -> str:
+    """A digest of the glsl330 fxc emits for the demo effects: RESULTS.md compares the one recorded
+    with a GPU run against today's, so a GPU ratio of shaders fxc no longer emits is not claimed."""
+    from fxc.pipeline import compile_file
+
+    h = hashlib.sha256()
+    for path in sorted(effects or (ROOT / "effects").glob("*.fx")):
+        for cp in compile_file(str(path), "glsl330").passes:
+            for stage in sorted(cp.sources):
+                h.update(f"{path.name}/{cp.technique}/{cp.name}/{stage}\n{cp.sources[stage]}".encode())
+    return h.hexdigest()[:16]
 
 
 def _git_head() -> str:
