@@ -7,7 +7,6 @@ the use site and name the macro.
 
 from __future__ import annotations
 
-
 from .dataclass_cache import dataclass
 from .source import Span
 

@@ -136,3 +136,49 @@ def test_get_dimensions_reads_the_level_count_the_runtime_sets(tmp_path):
         runner.release()
     assert not frame.warnings
     assert frame.hdr[0, 0].tolist() == [4, 2, 4, 1]  # level 1 of 8x4; levels 8x4 .. 1x1
+
+
+HOST_VALUES = """
+float T : Time;
+float4x4 V : View;
+float4 PS() : COLOR { return float4(T, V[3].z * 0.1, 0, 1); }
+float4 VS(float4 p : POSITION) : POSITION { return p; }
+technique T0 < string Script = "Pass=A; Pass=B;"; >
+{ pass A { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); }
+  pass B { VertexShader = compile vs_2_0 VS(); PixelShader = compile ps_2_0 PS(); } }
+"""
+
+
+def test_host_values_are_worked_out_again_for_every_frame(tmp_path):
+    """The runtime works a parameter's host value (Time, the SAS matrices) out once per frame, for
+    all its passes: the next frame, with another time and camera, gets new ones."""
+    from fxc.runtime.scene import Scene
+
+    path = tmp_path / "host.fx"
+    path.write_text(HOST_VALUES)
+    runner = EffectRunner(str(path), size=(4, 4), mesh="quad", back_format="A32B32G32R32F")
+    first = runner.render(time=0.25).hdr[2, 2]
+    far = Scene()
+    far.camera.distance = 6.0
+    second = runner.render(time=0.5, scene=far).hdr[2, 2]
+    runner.release()
+    assert first[0] == pytest.approx(0.25) and second[0] == pytest.approx(0.5)
+    # the view matrix's translation row: -distance along z, the camera orbiting its target
+    assert first[1] == pytest.approx(-0.32, abs=1e-5) and second[1] == pytest.approx(-0.6, abs=1e-5)
+
+
+def test_look_at_is_direct3ds_look_at_rh():
+    """D3DXMatrixLookAtRH: zaxis = normal(eye - at), xaxis = normal(cross(up, zaxis)), yaxis =
+    cross(zaxis, xaxis), rows x, y, z as columns, the translation -dot(axis, eye)."""
+    from fxc.runtime.scene import look_at_rh
+
+    for eye, at, up in [((1, 2, 3), (0, 0, 0), (0, 1, 0)), ((-3, 0.5, 2), (0.1, 0.2, -1), (0, 1, 0)),
+                        ((0, 0, 5), (0, 0, 0), (0.3, 1, 0))]:
+        eye, at, up = (np.asarray(v, "f8") for v in (eye, at, up))
+        z = (eye - at) / np.linalg.norm(eye - at)
+        x = np.cross(up, z) / np.linalg.norm(np.cross(up, z))
+        y = np.cross(z, x)
+        expected = np.eye(4)
+        expected[:3, 0], expected[:3, 1], expected[:3, 2] = x, y, z
+        expected[3, :3] = [-x @ eye, -y @ eye, -z @ eye]
+        assert np.allclose(look_at_rh(eye, at, up), expected, atol=1e-12)

@@ -5,7 +5,6 @@ from __future__ import annotations
 from ..dataclass_cache import dataclass
 
 
-
 @dataclass(frozen=True)
 class Dialect:
     name: str

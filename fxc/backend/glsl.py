@@ -21,7 +21,7 @@ from ..dataclass_cache import dataclass
 from ..diagnostics import Diagnostics, Note
 from ..semantic import intrinsics, ir, signs
 from ..semantic import types as T
-from ..semantic.fold import flatten
+from ..semantic.fold import NotConstant, convert, flatten, fold
 from ..semantic.values import componentwise
 from ..semantic.types import Kind
 from ..lower.program import Access, StageProgram
@@ -340,7 +340,6 @@ class Emitter:
         """A shift's count as Direct3D reads it: its low 5 bits (ishl / ishr / ushr), where GLSL
         leaves counts of 32 and more undefined.  A constant count is masked here (and is left as
         written when it is in 0..31); any other gets `& 31`.  At the right operand's precedence."""
-        from ..semantic.fold import NotConstant, fold
         try:
             value = fold(count, {})
         except NotConstant:
@@ -445,7 +444,6 @@ class Emitter:
         float_to_int = T.kind_of(src) is not None and T.kind_of(src).is_float and \
             T.kind_of(dst) is not None and T.kind_of(dst).is_int
         if (isinstance(e.operand, ir.Const) or float_to_int) and T.is_flat_numeric(src) and T.is_flat_numeric(dst):
-            from ..semantic.fold import NotConstant, convert, fold
             try:   # (a constant converted to an integer is folded rather than wrapped in ftoi)
                 value = e.operand.value if isinstance(e.operand, ir.Const) else fold(e.operand, {})
                 return self.e_Const(ir.Const(dst, convert(value, src, dst)))
@@ -577,7 +575,6 @@ class Emitter:
             if isinstance(t, T.Matrix) and any(isinstance(a.type, T.Matrix) for a in e.args) and len(e.args) > 1:
                 raise Unsupported("building a matrix from a matrix and other values is not supported", e.span)
             return f"{self.type(t)}({', '.join(self.construct_arg(a, t) for a in e.args)})", PRIMARY
-        from ..semantic.fold import NotConstant, fold
         try:
             return self.e_Const(ir.Const(t, fold(e, {})))
         except NotConstant:
@@ -852,7 +849,6 @@ class Emitter:
         documents NaN, and inf for y < 0: a helper selects them (helpers.py), leaving out the
         case the operands rule out, and none at all when x > 0, or x >= 0 and y > 0, is proved
         (semantic/signs.py): `pow(saturate(d), 16.0)` stays a bare pow."""
-        from ..semantic.fold import NotConstant, fold
         try:   # constants: the folder's pow follows the same table
             return self.literal(fold(e, {}), e.type)
         except NotConstant:
@@ -944,32 +940,21 @@ class Emitter:
         w = f"{p[1]}.w" if bias is None or how == "implicit" else f"({p[1]}.w + {float_literal(bias)})"
         if bias is not None and how == "grad":
             a = [a[0], a[1], *(f"({x} * {_grad_scale(bias)})" for x in p[2:4])]
-        if n == 1 and self.one_d_as_2d(1):
-            text = self.tex1d_as_2d(kind, s, a, p, w)
-        elif kind == "":
-            text = f"texture({s}, {a[1]})"
+        on_row = n == 1 and self.one_d_as_2d(1)
+        uv, _, grad = _ROW_OF_2D if on_row else _AS_WRITTEN
+        if kind == "":
+            text = f"texture({s}, {uv(a[1])})"
         elif kind == "lod":
-            text = f"textureLod({s}, {p[1]}.{sw}, {w})"
+            text = f"textureLod({s}, {uv(f'{p[1]}.{sw}')}, {w})"
         elif kind == "bias":
-            text = f"texture({s}, {p[1]}.{sw}, {w})"
+            text = f"texture({s}, {uv(f'{p[1]}.{sw}')}, {w})"
+        elif kind == "proj" and on_row:
+            text = f"texture({s}, {uv(f'{p[1]}.x / {p[1]}.w')})"
         elif kind == "proj":
             text = f"texture({s}, {p[1]}.xyz / {p[1]}.w)" if name.startswith("texCUBE") else f"textureProj({s}, {a[1]})"
         else:
-            text = f"textureGrad({s}, {a[1]}, {a[2]}, {a[3]})"
+            text = f"textureGrad({s}, {uv(a[1])}, {grad(a[2])}, {grad(a[3])})"
         return _with_bias_argument(text, bias) if how == "implicit" else text
-
-    def tex1d_as_2d(self, kind: str, s: str, a, p, w: str) -> str:
-        """tex1D* on a 2D texture of height 1: v = 0.5, the row's centre (any filter and address
-        mode then reads that row alone, and v has no derivative: the same LOD as in 1D)."""
-        if kind == "":
-            return f"texture({s}, vec2({a[1]}, 0.5))"
-        if kind == "lod":
-            return f"textureLod({s}, vec2({p[1]}.x, 0.5), {w})"
-        if kind == "bias":
-            return f"texture({s}, vec2({p[1]}.x, 0.5), {w})"
-        if kind == "proj":
-            return f"texture({s}, vec2({p[1]}.x / {p[1]}.w, 0.5))"
-        return f"textureGrad({s}, vec2({a[1]}, 0.5), vec2({a[2]}, 0.0), vec2({a[3]}, 0.0))"
 
     def dx9_binding(self, x: ir.Expr):
         while isinstance(x, (ir.Convert, ir.Index)):
@@ -1039,31 +1024,33 @@ class Emitter:
         return _with_bias_argument(text, bias) if how == "implicit" else text
 
     def sampling_method(self, e: ir.MethodCall, name: str, s: str, b, a: list[str], rest: list[str]) -> str:
-        obj_t = e.obj.type
-        if self.one_d_as_2d(obj_t.dim) and name != "GetDimensions":
-            return self.method_1d_as_2d(e, name, s, rest)
+        on_row = self.one_d_as_2d(e.obj.type.dim) and name != "GetDimensions"
+        uv, off, grad = _ROW_OF_2D if on_row else _AS_WRITTEN
         if name == "Sample":
-            return f"textureOffset({s}, {rest[0]}, {rest[1]})" if len(rest) > 1 else f"texture({s}, {rest[0]})"
+            return f"textureOffset({s}, {uv(rest[0])}, {off(rest[1])})" if len(rest) > 1 else \
+                f"texture({s}, {uv(rest[0])})"
         if name == "SampleLevel":
-            return f"textureLodOffset({s}, {rest[0]}, {rest[1]}, {rest[2]})" if len(rest) > 2 else \
-                f"textureLod({s}, {rest[0]}, {rest[1]})"
+            return f"textureLodOffset({s}, {uv(rest[0])}, {rest[1]}, {off(rest[2])})" if len(rest) > 2 else \
+                f"textureLod({s}, {uv(rest[0])}, {rest[1]})"
         if name == "SampleBias":
-            return f"textureOffset({s}, {rest[0]}, {rest[2]}, {rest[1]})" if len(rest) > 2 else \
-                f"texture({s}, {rest[0]}, {rest[1]})"
+            return f"textureOffset({s}, {uv(rest[0])}, {off(rest[2])}, {rest[1]})" if len(rest) > 2 else \
+                f"texture({s}, {uv(rest[0])}, {rest[1]})"
         if name == "SampleGrad":
-            return f"textureGradOffset({s}, {', '.join(rest)})" if len(rest) > 3 else \
-                f"textureGrad({s}, {', '.join(rest)})"
+            grads = f"{uv(rest[0])}, {grad(rest[1])}, {grad(rest[2])}"
+            return f"textureGradOffset({s}, {grads}, {off(rest[3])})" if len(rest) > 3 else \
+                f"textureGrad({s}, {grads})"
         if name in ("SampleCmp", "SampleCmpLevelZero"):
-            n = T.components(e.args[1].type)
-            return self.compare(name, s, f"vec{n + 1}({rest[0]}, {rest[1]})", rest[2] if len(rest) > 2 else None)
+            n = T.components(e.args[1].type) + on_row
+            return self.compare(name, s, f"vec{n + 1}({uv(rest[0])}, {rest[1]})",
+                                off(rest[2]) if len(rest) > 2 else None)
         if name == "Load":
             n = T.components(e.args[0].type)
             loc = self.expr(e.args[0], POSTFIX)
             if n == 1:
                 return f"texelFetch({s}, {loc})"
-            coord = f"{loc}.{SWIZZLE[:n - 1]}" if n > 2 else f"{loc}.x"
+            coord = off(f"{loc}.{SWIZZLE[:n - 1]}" if n > 2 else f"{loc}.x")   # (on a row: ivec2(x, 0))
             if len(a) > 1:
-                return f"texelFetchOffset({s}, {coord}, {loc}.{SWIZZLE[n - 1]}, {a[1]})"
+                return f"texelFetchOffset({s}, {coord}, {loc}.{SWIZZLE[n - 1]}, {off(a[1])})"
             return f"texelFetch({s}, {coord}, {loc}.{SWIZZLE[n - 1]})"
         if name == "GetDimensions":
             return self.dimensions(e, s, b, a)
@@ -1084,31 +1071,6 @@ class Emitter:
         if name == "SampleCmpLevelZero":
             return f"textureLodOffset({s}, {coord}, 0.0, {offset})" if offset else f"textureLod({s}, {coord}, 0.0)"
         return f"textureOffset({s}, {coord}, {offset})" if offset else f"texture({s}, {coord})"
-
-    def method_1d_as_2d(self, e: ir.MethodCall, name: str, s: str, rest: list[str]) -> str:
-        """Texture1D methods on a 2D texture of height 1: v = 0.5 (see tex1d_as_2d), y offsets,
-        derivatives and texel rows 0."""
-        uv = f"vec2({rest[0]}, 0.5)"
-        if name == "Load":
-            loc = self.expr(e.args[0], POSTFIX)
-            fetch = f"ivec2({loc}.x, 0), {loc}.y"
-            return f"texelFetchOffset({s}, {fetch}, ivec2({rest[1]}, 0))" if len(rest) > 1 else f"texelFetch({s}, {fetch})"
-        if name == "Sample":
-            return f"textureOffset({s}, {uv}, ivec2({rest[1]}, 0))" if len(rest) > 1 else f"texture({s}, {uv})"
-        if name == "SampleLevel":
-            return f"textureLodOffset({s}, {uv}, {rest[1]}, ivec2({rest[2]}, 0))" if len(rest) > 2 else \
-                f"textureLod({s}, {uv}, {rest[1]})"
-        if name == "SampleBias":
-            return f"textureOffset({s}, {uv}, ivec2({rest[2]}, 0), {rest[1]})" if len(rest) > 2 else \
-                f"texture({s}, {uv}, {rest[1]})"
-        if name == "SampleGrad":
-            grads = f"{uv}, vec2({rest[1]}, 0.0), vec2({rest[2]}, 0.0)"
-            return f"textureGradOffset({s}, {grads}, ivec2({rest[3]}, 0))" if len(rest) > 3 else \
-                f"textureGrad({s}, {grads})"
-        if name in ("SampleCmp", "SampleCmpLevelZero"):
-            return self.compare(name, s, f"vec3({rest[0]}, 0.5, {rest[1]})",
-                                f"ivec2({rest[2]}, 0)" if len(rest) > 2 else None)
-        raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
 
     def dimensions(self, e: ir.MethodCall, s: str, b, a: list[str]) -> str:
         """GetDimensions: its out arguments assigned from textureSize (of the mip level asked
@@ -1447,6 +1409,13 @@ def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str 
         if not any(d.code == "unsupported" and d.message == u.message and d.span == span for d in diags):
             diags.error("unsupported", u.message, span)
         return None
+
+
+# A coordinate, an offset and a gradient as the call takes them, or, for a 1D texture read as a 2D
+# texture of height 1 (dialects without sampler1D), on that row: v = 0.5, its centre (any filter
+# and address mode reads that row alone, and v has no derivative: the same LOD as in 1D).
+_AS_WRITTEN = (lambda c: c,) * 3
+_ROW_OF_2D = (lambda c: f"vec2({c}, 0.5)", lambda o: f"ivec2({o}, 0)", lambda g: f"vec2({g}, 0.0)")
 
 
 def _grad_scale(bias: float) -> str:

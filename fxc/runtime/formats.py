@@ -12,7 +12,6 @@ from __future__ import annotations
 from ..dataclass_cache import dataclass
 
 
-
 @dataclass(frozen=True)
 class Format:
     name: str                 # the canonical D3D spelling

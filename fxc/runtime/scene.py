@@ -11,9 +11,9 @@ from __future__ import annotations
 import math
 from dataclasses import field
 
-from ..dataclass_cache import dataclass
-
 import numpy as np
+
+from ..dataclass_cache import dataclass
 
 
 def look_at_rh(eye, target, up=(0.0, 1.0, 0.0)) -> np.ndarray:

@@ -13,7 +13,6 @@ states are GL_FRONT's (reference/STATES.md §3.5).
 
 from __future__ import annotations
 
-
 from ..dataclass_cache import dataclass
 from ..semantic.states import defaults
 from . import glraw

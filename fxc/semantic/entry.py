@@ -9,7 +9,6 @@ that stage and shader model (the intrinsic table's `stages` and `min_sm` columns
 
 from __future__ import annotations
 
-
 from ..dataclass_cache import dataclass
 from ..diagnostics import Note
 from ..source import Span
