@@ -143,3 +143,12 @@ def to_json(diags: Iterable[Diagnostic]) -> str:
         ],
         indent=2,
     )
+
+
+def closest(name: str, candidates) -> str | None:
+    """The candidate most like `name`, for a "did you mean" hint, or None.  difflib is imported
+    here, on the error path, not at every start."""
+    import difflib
+
+    match = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
+    return match[0] if match else None

@@ -7,10 +7,10 @@ and the tests call.
 
 from __future__ import annotations
 
+import _thread  # its lock alone: the threading module is a millisecond of every start
 import functools
 import gc
 import sys
-import threading
 from dataclasses import field, replace
 from typing import TYPE_CHECKING, Mapping, Sequence
 
@@ -74,7 +74,7 @@ def _gc_paused(stage):
 # block: stmt -> stmt_Block -> block -> stmt ...), more than Python's default limit of 1,000
 # frames leaves for 256 levels.  They run with room for this many frames above their caller's.
 _STAGE_FRAMES = 8 * 256 + 1000
-_deep_lock = threading.Lock()
+_deep_lock = _thread.allocate_lock()
 _deep_users = 0
 _deep_saved = 0
 

@@ -108,6 +108,24 @@ def test_check_does_not_import_numpy_or_moderngl(tmp_path):
     assert out.stdout.strip() == "0 []", out.stderr
 
 
+# What a cold `fxc compile` must not pay for: the runtime's packages, Lark (only a syntax error, or
+# a missing parse-table cache, needs it), and standard modules that cost milliseconds of start-up
+# for conveniences (importlib.resources and pathlib for one file read, difflib for hints that only
+# errors give).  Run with -S, where no site-packages start-up hook has imported them already.
+_NOT_AT_START = ("numpy", "moderngl", "PIL", "lark", "pathlib", "importlib.resources", "difflib", "threading")
+
+
+def test_compile_imports_only_what_it_needs(tmp_path):
+    code = ("import sys; from fxc.cli import main; rc = main(['compile', %r, '-o', %r]); "
+            "print(rc, [m for m in %r if m in sys.modules])") % (
+        str(ROOT / "effects" / "per_pixel_lighting.fx"), str(tmp_path / "out"), _NOT_AT_START)
+    env = dict(os.environ, PYTHONPATH=str(ROOT), XDG_CACHE_HOME=str(tmp_path / "cache"))
+    for flags in ([], ["-S"]):  # the first run makes the per-user cache (the parse table needs Lark)
+        out = subprocess.run([sys.executable, *flags, "-c", code], capture_output=True, text=True,
+                             env=env, timeout=60)
+    assert out.stdout.strip() == "0 []", out.stdout + out.stderr
+
+
 def test_module_entry_point(tmp_path):
     f = tmp_path / "ok.fx"
     f.write_text("float a;\n")

@@ -13,7 +13,7 @@ import itertools
 from dataclasses import field, replace
 
 from ..dataclass_cache import dataclass
-from ..diagnostics import Diagnostics, Note
+from ..diagnostics import Diagnostics, Note, closest
 from ..source import Span
 from ..syntax import ast as A
 from . import intrinsics, ir
@@ -1326,11 +1326,8 @@ def _matrix_swizzle(name: str, rows: int, cols: int):
 
 
 def _suggest(name: str, names) -> str:
-    import difflib
-    close = difflib.get_close_matches(name, list(names), n=1, cutoff=0.6)
-    if not close:
-        close = [n for n in names if n.lower() == name.lower()]
-    return f"; did you mean '{close[0]}'?" if close else ""
+    close = closest(name, names) or next((n for n in names if n.lower() == name.lower()), None)
+    return f"; did you mean '{close}'?" if close else ""
 
 
 def _dominates(a: tuple, b: tuple) -> bool:

@@ -19,10 +19,9 @@ A command with an error is reported and left out of the result.
 
 from __future__ import annotations
 
-import difflib
 import re
 
-from ..diagnostics import Diagnostics
+from ..diagnostics import Diagnostics, closest
 from ..effect import ScriptCommand
 from ..source import Span
 
@@ -143,13 +142,13 @@ def _check_choice(command: str, rule: tuple, value: str) -> tuple[str | None, st
 def _suggest(name: str) -> str | None:
     m = _INDEXED.match(name)
     base, digits = (m.group(1), m.group(2)) if m else (name, "")
-    match = difflib.get_close_matches(base.lower(), list(_BY_LOWER), n=1, cutoff=0.6)
+    match = closest(base.lower(), _BY_LOWER)
     if not match:
-        match = difflib.get_close_matches(name.lower(), list(_BY_LOWER), n=1, cutoff=0.6)
+        match = closest(name.lower(), _BY_LOWER)
         digits = ""
     if not match:
         return None
-    canon = _BY_LOWER[match[0]]
+    canon = _BY_LOWER[match]
     return canon + digits if digits and _COMMANDS[canon][2] is not None else canon
 
 

@@ -19,10 +19,10 @@ is False throughout; `max_index` bounds the index where one is written.
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Iterator, Mapping
 
 from ..dataclass_cache import dataclass
+from ..diagnostics import closest
 from ..effect import Ref, ShaderBinding
 
 GROUPS = ("pass", "sampler", "SamplerState", "BlendState", "DepthStencilState", "RasterizerState")
@@ -555,8 +555,8 @@ def find_state(group: str, name: str) -> StateDef | None:
 def suggest_state(group: str, name: str) -> str | None:
     """The canonical name of the state closest to `name`, for "did you mean"."""
     table = _group(group)
-    match = difflib.get_close_matches(name.lower(), list(table), n=1, cutoff=0.6)
-    return table[match[0]].name if match else None
+    match = closest(name.lower(), table)
+    return table[match].name if match else None
 
 
 def resolve_ident(state: StateDef, ident: str) -> object | None:
@@ -579,8 +579,8 @@ def suggest_value(state: StateDef, ident: str) -> str | None:
     up = ident.upper()
     up = next((up[len(p):] for p in prefixes if up.startswith(p)), up)
     keys = {_key(n): n for n in names}
-    match = difflib.get_close_matches(_key(up), list(keys), n=1, cutoff=0.6)
-    return keys[match[0]] if match else None
+    match = closest(_key(up), keys)
+    return keys[match] if match else None
 
 
 def check_index(state: StateDef, index: int | None) -> str | None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from ..diagnostics import Note
+from ..diagnostics import Note, closest
 from ..effect import Annotation, Effect, Parameter, Pass, Preshader, Ref, ScriptCommand, ShaderBinding, \
     StateAssignment, Technique
 from ..syntax import ast as A
@@ -519,6 +519,5 @@ def _state_value_type(sd) -> T.Type:
 
 
 def _hint(name: str, names) -> str:
-    import difflib
-    close = difflib.get_close_matches(name, names, n=1)
-    return f"; did you mean '{close[0]}'?" if close else ""
+    close = closest(name, names)
+    return f"; did you mean '{close}'?" if close else ""

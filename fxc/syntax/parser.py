@@ -11,9 +11,8 @@ from __future__ import annotations
 
 import functools
 import itertools
+import os
 import re
-from importlib import resources
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from .. import cache
@@ -37,11 +36,18 @@ if TYPE_CHECKING:
 
 
 def _grammar_text() -> str:
-    try:
-        return resources.files("fxc").joinpath("grammar/fx.lark").read_text()
-    except (FileNotFoundError, NotADirectoryError):
-        # a source checkout: the grammar lives at the top of the repository
-        return (Path(__file__).resolve().parents[2] / "grammar" / "fx.lark").read_text()
+    """The grammar: a file inside the installed package, at the top of a source checkout, or (fxc
+    imported from a zip) a resource; the files are read directly, since importlib.resources costs
+    a cold start more than reading them."""
+    package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    for path in (os.path.join(package, "grammar", "fx.lark"),
+                 os.path.join(os.path.dirname(package), "grammar", "fx.lark")):
+        if os.path.isfile(path):
+            with open(path, encoding="utf-8") as fh:
+                return fh.read()
+    from importlib import resources
+
+    return resources.files("fxc").joinpath("grammar/fx.lark").read_text(encoding="utf-8")
 
 
 @functools.cache
