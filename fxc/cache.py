@@ -33,7 +33,8 @@ def load(path: str):
                 if st.st_uid != os.getuid() or st.st_mode & 0o022:
                     return None
         with open(path, "rb") as fh:
-            return marshal.loads(fh.read())
+            data = fh.read()
+        return marshal.loads(data)
     except (OSError, ValueError, EOFError, TypeError):
         return None
 

@@ -8,9 +8,9 @@ raises on a user error.  Rendering is separate: clang style text (`file:line:col
 from __future__ import annotations
 
 import json
+from collections.abc import Iterable, Iterator
 from dataclasses import field
 from enum import Enum
-from typing import Iterable, Iterator
 
 from .dataclass_cache import dataclass
 from .source import Span

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from dataclasses import field
 from functools import cached_property
-from typing import Union
 
 from .dataclass_cache import dataclass
 from .semantic.types import Type
@@ -40,7 +39,7 @@ class Preshader:
     text: str            # as written, for people
 
 
-Value = Union[bool, int, float, str, tuple, Ref, Preshader, None]
+Value = bool | int | float | str | tuple | Ref | Preshader | None
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ and a link that stays inside is fine.  A root given through a symbolic link coun
 from __future__ import annotations
 
 import os
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 __all__ = ["Confinement", "safe_file_name"]
 

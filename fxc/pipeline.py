@@ -11,14 +11,16 @@ import _thread  # its lock alone: the threading module is a millisecond of every
 import functools
 import gc
 import sys
+from collections.abc import Mapping, Sequence
 from dataclasses import field, replace
-from typing import TYPE_CHECKING, Mapping, Sequence
 
 from .dataclass_cache import dataclass
 from .diagnostics import Diagnostics, FatalError
 from .source import SourceFile, SourceManager
 from .syntax import ast as A
 
+# typing.TYPE_CHECKING without importing typing at every start (type checkers take the name as True)
+TYPE_CHECKING = False
 if TYPE_CHECKING:  # the stages import these when they run
     from .effect import Effect
     from .semantic.ir import Module

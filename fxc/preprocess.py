@@ -27,7 +27,7 @@ import bisect
 import gc
 import os
 import re
-from typing import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 from .diagnostics import Diagnostics, Note
 from .paths import Confinement

@@ -112,7 +112,7 @@ def test_check_does_not_import_numpy_or_moderngl(tmp_path):
 # a missing parse-table cache, needs it), and standard modules that cost milliseconds of start-up
 # for conveniences (importlib.resources and pathlib for one file read, difflib for hints that only
 # errors give).  Run with -S, where no site-packages start-up hook has imported them already.
-_NOT_AT_START = ("numpy", "moderngl", "PIL", "lark", "pathlib", "importlib.resources", "difflib", "threading")
+_NOT_AT_START = ("numpy", "moderngl", "PIL", "lark", "pathlib", "importlib.resources", "difflib", "threading", "typing")
 
 
 def test_compile_imports_only_what_it_needs(tmp_path):

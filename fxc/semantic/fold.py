@@ -9,7 +9,7 @@ matrices, tuples for arrays and structs.  Integer arithmetic is 32-bit and C-lik
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from collections.abc import Mapping
 
 from . import ir
 from . import types as T

@@ -10,8 +10,8 @@ sum of many terms is a deep left-nested tree), so they work at any depth.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import field, fields
-from typing import Iterator, Union
 
 from ..dataclass_cache import dataclass
 from ..source import Span
@@ -254,7 +254,7 @@ class PackOffset(Node):
     component: str | None
 
 
-Binding = Union[Semantic, Register, PackOffset]
+Binding = Semantic | Register | PackOffset
 
 
 @_node
@@ -469,7 +469,7 @@ class Return(Stmt):
 # --------------------------------------------------------------------------- the file
 
 
-Decl = Union[VarDecl, StructDecl, Typedef, Function, CBuffer, Technique, Pragma]
+Decl = VarDecl | StructDecl | Typedef | Function | CBuffer | Technique | Pragma
 
 
 @_node

@@ -13,7 +13,6 @@ import functools
 import itertools
 import os
 import re
-from typing import TYPE_CHECKING
 
 from .. import cache
 from ..diagnostics import Diagnostics, Note
@@ -29,7 +28,8 @@ MAX_ERRORS_PER_FILE = 50
 # frames a level.  The front end itself (builder, ==, hash, repr, printer) works at any depth.
 MAX_DEPTH = 256
 
-
+# typing.TYPE_CHECKING without importing typing at every start (type checkers take the name as True)
+TYPE_CHECKING = False
 if TYPE_CHECKING:
     from lark import Lark, Token
     from lark.exceptions import UnexpectedInput

@@ -13,7 +13,7 @@ RecursionError.
 
 from __future__ import annotations
 
-from typing import Generator
+from collections.abc import Generator
 
 from . import ast as A
 
