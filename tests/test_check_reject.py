@@ -44,6 +44,18 @@ CASES = [
      "t.fx:1:28: error: undeclared function 'lenght'; did you mean 'length'? [undeclared]\n"
      'float f(float3 v) { return lenght(v); }\n'
      '                           ^~~~~~\n'),
+    ('intrinsic_unsupported',
+     'uint4 f(uint r) { return msad4(r, uint2(1, 2), uint4(0, 0, 0, 0)); }',
+     "t.fx:1:26: error: 'msad4' is a masked sum of absolute byte differences (shader model 5): fxc does "
+     "not support it [unsupported]\n"
+     'uint4 f(uint r) { return msad4(r, uint2(1, 2), uint4(0, 0, 0, 0)); }\n'
+     '                         ^~~~~\n'),
+    ('intrinsic_of_compute_shaders',
+     'groupshared uint total; void f() { InterlockedAdd(total, 1); }',
+     "t.fx:1:36: error: 'InterlockedAdd' is an atomic operation on groupshared memory or an unordered-access "
+     "view (RWTexture*, RWBuffer), which fxc does not compile [unsupported]\n"
+     'groupshared uint total; void f() { InterlockedAdd(total, 1); }\n'
+     '                                   ^~~~~~~~~~~~~~\n'),
     ('intrinsic_not_called',
      'float f() { return tex2D; }',
      "t.fx:1:20: error: intrinsic 'tex2D' must be called [bad-expression]\n"

@@ -96,6 +96,7 @@ for _name in ("acos asin atan cos cosh sin sinh tan tanh exp exp2 log log10 log2
 # The reference's overloads of the intrinsics with fixed types: (argument types) -> return type.
 DOC_FIXED = {
     "lit": {("float", "float", "float"): "float4"},
+    "dst": {("float4", "float4"): "float4"},
     "D3DCOLORtoUBYTE4": {("float4",): "int4"},
 }
 for _dim, _s, _t in (("1D", "sampler1D", "float"), ("2D", "sampler2D", "float2"), ("3D", "sampler3D", "float3"),
@@ -491,3 +492,29 @@ def test_candidates_are_written_for_users():
     rendered = diags("Texture3D t; float4 f() { uint w; t.GetDimensions(w); return w; }")
     assert "candidate: void GetDimensions(uint mip, out uint width, out uint height, out uint depth, out uint levels)" \
         in rendered
+
+
+# Microsoft's list of HLSL intrinsic functions (the "Intrinsic Functions" reference page).
+MICROSOFT_INTRINSICS = """
+abort abs acos all AllMemoryBarrier AllMemoryBarrierWithGroupSync any asdouble asfloat asin asint asuint atan
+atan2 ceil CheckAccessFullyMapped clamp clip cos cosh countbits cross D3DCOLORtoUBYTE4 ddx ddx_coarse ddx_fine
+ddy ddy_coarse ddy_fine degrees determinant DeviceMemoryBarrier DeviceMemoryBarrierWithGroupSync distance dot
+dst errorf EvaluateAttributeAtCentroid EvaluateAttributeAtSample EvaluateAttributeSnapped exp exp2 f16tof32
+f32tof16 faceforward firstbithigh firstbitlow floor fma fmod frac frexp fwidth GetRenderTargetSampleCount
+GetRenderTargetSamplePosition GroupMemoryBarrier GroupMemoryBarrierWithGroupSync InterlockedAdd InterlockedAnd
+InterlockedCompareExchange InterlockedCompareStore InterlockedExchange InterlockedMax InterlockedMin InterlockedOr
+InterlockedXor isfinite isinf isnan ldexp length lerp lit log log10 log2 mad max min modf msad4 mul noise
+normalize pow printf Process2DQuadTessFactorsAvg Process2DQuadTessFactorsMax Process2DQuadTessFactorsMin
+ProcessIsolineTessFactors ProcessQuadTessFactorsAvg ProcessQuadTessFactorsMax ProcessQuadTessFactorsMin
+ProcessTriTessFactorsAvg ProcessTriTessFactorsMax ProcessTriTessFactorsMin radians rcp reflect refract
+reversebits round rsqrt saturate sign sin sincos sinh smoothstep sqrt step tan tanh tex1D tex1Dbias tex1Dgrad
+tex1Dlod tex1Dproj tex2D tex2Dbias tex2Dgrad tex2Dlod tex2Dproj tex3D tex3Dbias tex3Dgrad tex3Dlod tex3Dproj
+texCUBE texCUBEbias texCUBEgrad texCUBElod texCUBEproj transpose trunc
+""".split()
+
+
+def test_every_microsoft_intrinsic_is_a_row_or_refused_with_a_reason():
+    missing = [n for n in MICROSOFT_INTRINSICS if n not in intrinsics.TABLE and n not in intrinsics.UNSUPPORTED]
+    assert missing == []
+    assert set(intrinsics.TABLE) & set(intrinsics.UNSUPPORTED) == set()
+    assert set(intrinsics.UNSUPPORTED) <= set(MICROSOFT_INTRINSICS)

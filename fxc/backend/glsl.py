@@ -798,7 +798,7 @@ class Emitter:
         if h == "noise":  # texture fill shaders only (tx_1_0): Perlin noise, helpers.py
             self.helper("perlin", "vec3")
             return f"{self.helper('noise', t0)}({a[0]})"
-        if h in ("fmod", "clip", "sincos", "modf", "frexp", "lit", "isfinite", "sign"):
+        if h in ("fmod", "clip", "sincos", "modf", "frexp", "lit", "dst", "isfinite", "sign"):
             return f"{self.helper(h, t0)}({', '.join(a)})"
         if h == "dot":
             kind = T.kind_of(args[0].type)

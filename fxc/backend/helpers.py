@@ -91,6 +91,7 @@ def helper(name: str, t: str, extra: str = "") -> tuple[str, str]:
                                 "    return fxc_countbits((v & (~v + 1u)) - 1u) | none;\n}"),
         "firstbithigh": lambda: ("fxc_firstbithigh", f"{t} fxc_firstbithigh({t} v)\n{{\n" + "".join(
             f"    v |= v >> {k}u;\n" for k in (1, 2, 4, 8, 16)) + "    return fxc_countbits(v) - 1u;\n}"),
+        "dst": lambda: ("fxc_dst", "vec4 fxc_dst(vec4 a, vec4 b)\n{\n    return vec4(1.0, a.y * b.y, a.z, b.w);\n}"),
         "lit": lambda: ("fxc_lit", "vec4 fxc_lit(float n_dot_l, float n_dot_h, float m)\n{\n"
                            "    float spec = (n_dot_l < 0.0 || n_dot_h < 0.0) ? 0.0 : pow(n_dot_h, m);\n"
                            "    return vec4(1.0, max(n_dot_l, 0.0), spec, 1.0);\n}"),

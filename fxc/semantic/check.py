@@ -1119,6 +1119,9 @@ class Checker:
             self.error("bad-call", f"'{name}' is a variable of type '{sym.type}', not a function", e.callee.span)
             return None
         resolved = intrinsics.resolve(name, [a.type for a in args])
+        if resolved is None and name in intrinsics.UNSUPPORTED:
+            self.error("unsupported", f"'{name}' is {intrinsics.UNSUPPORTED[name]}", e.callee.span)
+            return None
         if resolved is None:
             self.error("undeclared", f"undeclared function '{name}'{self.did_you_mean(name, functions=True)}",
                        e.callee.span)

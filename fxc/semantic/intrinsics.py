@@ -116,6 +116,8 @@ ROWS: list[Intrinsic] = [
     _row("determinant", "elem<T> NAME(T m)", T="f:Q", doc="determinant of a square matrix"),
     _row("distance", "elem<T> NAME(T a, T b)", T="f:SV", doc="length(a - b)"),
     _row("dot", "elem<T> NAME(T a, T b)", T="n:SV", doc="dot product"),
+    _row("dst", "float4 NAME(float4 src0, float4 src1)",
+         doc="distance vector (1, src0.y * src1.y, src0.z, src1.w): (1, d, d*d, 1/d) from (_, d*d, d*d, _) and (_, 1/d, _, 1/d)"),
     _row("faceforward", "T NAME(T n, T i, T ng)", T="f:SV", doc="-n * sign(dot(i, ng))"),
     _row("fmod", "T NAME(T a, T b)", T="f:A", doc="remainder with the sign of a (truncating)"),
     _row("frexp", "T NAME(T x, out T e)", T="f:A", doc="mantissa in [0.5, 1) and exponent"),
@@ -203,6 +205,33 @@ ROWS: list[Intrinsic] = [
 ]
 
 TABLE: dict[str, Intrinsic] = {r.name: r for r in ROWS if r.method_of is None}
+
+# HLSL intrinsics fxc has no row for, and why: a call is refused with the reason, not as an unknown
+# name.  What they need is outside the stages and resources fxc compiles for GL (vertex, pixel and
+# geometry shaders reading textures and constants).
+_COMPUTE = "a compute-shader barrier: fxc compiles vertex, pixel and geometry shaders only"
+_ATOMIC = ("an atomic operation on groupshared memory or an unordered-access view (RWTexture*, RWBuffer), "
+           "which fxc does not compile")
+_TESSELLATION = "a hull-shader tessellation factor function: fxc does not compile hull shaders"
+_DOUBLES = "a double-precision intrinsic (shader model 5 doubles): fxc does not support it"
+_UNSUPPORTED_GROUPS = {
+    _COMPUTE: "AllMemoryBarrier AllMemoryBarrierWithGroupSync DeviceMemoryBarrier DeviceMemoryBarrierWithGroupSync "
+              "GroupMemoryBarrier GroupMemoryBarrierWithGroupSync",
+    _ATOMIC: "InterlockedAdd InterlockedAnd InterlockedCompareExchange InterlockedCompareStore InterlockedExchange "
+             "InterlockedMax InterlockedMin InterlockedOr InterlockedXor",
+    _TESSELLATION: "Process2DQuadTessFactorsAvg Process2DQuadTessFactorsMax Process2DQuadTessFactorsMin "
+                   "ProcessIsolineTessFactors ProcessQuadTessFactorsAvg ProcessQuadTessFactorsMax "
+                   "ProcessQuadTessFactorsMin ProcessTriTessFactorsAvg ProcessTriTessFactorsMax ProcessTriTessFactorsMin",
+    _DOUBLES: "asdouble fma",
+    "shader debugging output (Direct3D's debug layer), which GL has no equivalent of": "abort errorf printf",
+    "a tiled-resource status test: fxc's targets have no tiled resources": "CheckAccessFullyMapped",
+    "a pull-model attribute evaluation (shader model 5): fxc does not support it":
+        "EvaluateAttributeAtCentroid EvaluateAttributeAtSample EvaluateAttributeSnapped",
+    "a render-target sample query (shader model 4.1): fxc does not support it":
+        "GetRenderTargetSampleCount GetRenderTargetSamplePosition",
+    "a masked sum of absolute byte differences (shader model 5): fxc does not support it": "msad4",
+}
+UNSUPPORTED: dict[str, str] = {name: why for why, names in _UNSUPPORTED_GROUPS.items() for name in names.split()}
 METHODS: dict[str, Intrinsic] = {r.name: r for r in ROWS if r.method_of is not None}
 
 
@@ -635,6 +664,7 @@ CONSTANT_FOLD.update({
     "distance": lambda c, a: _cast_result(c, math.dist(_components(a[0]), _components(a[1]))),
     "normalize": lambda c, a: _cast_result(c, _normalize(c, a)),
     "cross": lambda c, a: _cast_result(c, _cross(c, a)),
+    "dst": lambda c, a: (1.0, a[0][1] * a[1][1], a[0][2], a[1][3]),
     "transpose": lambda c, a: _cast_result(c, _transpose(c, a)),
     "all": _all_any(all), "any": _all_any(any),
 })
@@ -658,7 +688,7 @@ GLSL: dict[str, str] = {
     "atan2": "atan({0}, {1})", "clamp": "clamp({0}, {1}, {2})", "clip": "@clip", "cross": "cross({0}, {1})",
     "ddx": "dFdx({0})", "ddy": "dFdy({0})", "fwidth": "fwidth({0})",
     "ddx_coarse": "@ddx_coarse", "ddx_fine": "@ddx_fine", "ddy_coarse": "@ddy_coarse", "ddy_fine": "@ddy_fine",
-    "determinant": "determinant({0})", "distance": "distance({0}, {1})", "dot": "@dot",
+    "determinant": "determinant({0})", "distance": "distance({0}, {1})", "dot": "@dot", "dst": "@dst",
     "faceforward": "(-{p0} * sign(dot({1}, {2})))", "fmod": "@fmod", "frexp": "@frexp",
     "isfinite": "@isfinite", "isinf": "isinf({0})", "isnan": "isnan({0})", "ldexp": "({p0} * exp2({1}))",
     "length": "length({0})", "lerp": "mix({0}, {1}, {2})", "lit": "@lit", "mad": "({p0} * {p1} + {p2})",

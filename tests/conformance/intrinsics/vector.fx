@@ -75,3 +75,12 @@ technique LitZeroDiffuse < float4 Expected = {1, 0, 0.5, 1}; float Tolerance = 1
 
 float4 LitZeroExponent() : COLOR { return lit(0.25 * One, 0.8, 0); }
 technique LitZeroExponent < float4 Expected = {1, 0.25, 1, 1}; float Tolerance = 1e-6; > { pass { PS3(LitZeroExponent); } }
+
+float4 Dst() : COLOR { return dst(float4(9, 4 * One, 4, 9), float4(7, 0.5, 7, 0.5 * One)); }
+technique Dst < float4 Expected = {1, 2, 4, 0.5}; > { pass { PS3(Dst); } }
+
+float4 DstOfDistance() : COLOR { float d = 3 * One; return dst(float4(0, d * d, d * d, 0), float4(0, 1 / d, 0, 1 / d)); }
+technique DstOfDistance < float4 Expected = {1, 3, 9, 0.33333334}; float Tolerance = 1e-6; > { pass { PS3(DstOfDistance); } }
+
+float4 DstFolded() : COLOR { return dst(float4(1, 2, 3, 4), float4(5, 6, 7, 8)); }
+technique DstFolded < float4 Expected = {1, 12, 3, 8}; > { pass { PS3(DstFolded); } }
