@@ -107,6 +107,15 @@ class Parameter:
 
 
 @dataclass(frozen=True)
+class FixedFunctionVertex:
+    """A Direct3D 9 pass with a pixel shader and no vertex shader: Direct3D's fixed-function
+    vertex processing (without lighting) feeds the pixel shader, and fxc compiles a vertex shader
+    that does the same (fxc/lower/fixed_function.py)."""
+
+    outputs: tuple[str, ...]   # the canonical semantics the pixel shader reads: COLOR0-1, TEXCOORD0-7
+
+
+@dataclass(frozen=True)
 class Pass:
     name: str
     annotations: tuple[Annotation, ...]
@@ -114,6 +123,7 @@ class Pass:
     states: tuple[StateAssignment, ...]
     script: tuple[ScriptCommand, ...] | None
     span: Span | None = field(default=None, compare=False, repr=False)
+    fixed_vertex: FixedFunctionVertex | None = None   # set when the pass has no vertex shader
 
     def shader(self, stage: str) -> ShaderBinding | None:
         return next((s for s in self.shaders if s.stage == stage), None)

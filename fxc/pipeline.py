@@ -227,13 +227,15 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
         return result
     dialect = DIALECTS["glsl450" if target == "spirv" else target]
     passes = []
+    made: dict[str, object] = {}  # fixed-function vertex shaders by source: passes alike share one
     for t in checked.effect.techniques:
         if technique is not None and t.name != technique:
             continue
         for p in t.passes:
             if pass_name is not None and p.name != pass_name:
                 continue
-            programs = lower_pass(checked.module, checked.effect, t, p)
+            fixed = _fixed_function_vertex(checked, p, made) if p.fixed_vertex is not None else None
+            programs = lower_pass(checked.module, checked.effect, t, p, fixed)
             sources = {}
             for stage, prog in programs.items():
                 src = emit_stage(prog, dialect, checked.diags)
@@ -248,6 +250,23 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
         checked.diags.error("no-pass", f"no pass '{pass_name}' in the selected techniques", None)
     result.passes = passes
     return result
+
+
+def _fixed_function_vertex(checked: CheckResult, p, made: dict):
+    """The checked vertex shader fxc writes for a Direct3D 9 pass without one
+    (fxc/lower/fixed_function.py)."""
+    from .lower import fixed_function as ff
+
+    trans = ff.transforms(p)
+    text = ff.source(p.fixed_vertex, trans, ff.row_major_states(checked.module, trans))
+    if text not in made:
+        made[text] = check_source(text, ff.SOURCE_NAME)
+    vs = made[text]
+    if not vs.ok:
+        checked.diags.error("internal", f"fxc's fixed-function vertex shader for pass '{p.name}' does not check "
+                            f"(a bug in fxc): {vs.diags.items[0].message}", p.span)
+        return None
+    return ff.FixedVertexShader(vs.module, vs.effect, trans)
 
 
 def _to_spirv(sources: dict[str, str], diags: Diagnostics, p) -> dict[str, bytes]:

@@ -8,6 +8,7 @@ from __future__ import annotations
 from ..effect import Effect, Ref, ScriptCommand, StateAssignment
 from ..semantic import types as T
 from ..lower.program import StageProgram
+from ..semantic.fixed_function import VERTEX_DEFAULTS
 from .names import glsl_name
 
 STAGE_NAMES = {"vs": "vertex", "ps": "pixel"}
@@ -114,13 +115,15 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
                 continue
             entry = uniforms.get(v.uid)
             if entry is None:
-                param = effect.parameter(v.name)
-                entry = {"parameter": v.name, "glsl": glsl_name(v.name), "type": str(base),
+                name, param, semantic, state = _uniform_source(effect, prog, v)
+                entry = {"parameter": name, "glsl": glsl_name(v.name), "type": str(base),
                          "glsl_type": types.type(base), "array_size": size,
-                         "semantic": param.semantic if param else None,
+                         "semantic": semantic,
                          "annotations": annotations_json(param.annotations) if param else {},
                          "default": value_json(param.value) if param else None,
                          "row_major": v.row_major, "stages": []}
+                if state is not None:
+                    entry["fixed_function"] = state
                 if vulkan:
                     entry.update({"set": 0, "binding": 0, "offset": offsets.get(v.uid)})
                 uniforms[v.uid] = entry
@@ -154,6 +157,8 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
                 if a.var is not None:
                     inputs.append({"attribute": a.var.name, "semantic": a.semantic, "location": a.var.location,
                                    "type": str(a.type), "glsl_type": types.type(a.type)})
+                    if vs.fixed_function is not None and a.semantic in VERTEX_DEFAULTS:
+                        inputs[-1]["default"] = list(VERTEX_DEFAULTS[a.semantic])
     outputs = []
     ps = programs.get("ps")
     if ps is not None:
@@ -161,10 +166,40 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
             for a in accs:
                 outputs.append({"semantic": a.semantic, "glsl": a.var.name if a.var else a.builtin,
                                 "location": a.var.location if a.var else None})
-    return {"stages": {STAGE_NAMES[s]: {"file": files.get(s), "entry": p.entry.decl.name, "profile": p.profile}
-                       for s, p in programs.items()},
+    stages = {STAGE_NAMES[s]: {"file": files.get(s), "entry": p.entry.decl.name, "profile": p.profile}
+              for s, p in programs.items()}
+    if vs is not None and vs.fixed_function is not None:
+        stages["vertex"].update(fixed_function=True, transforms=[_transform_json(effect, t) for t in vs.fixed_function])
+    return {"stages": stages,
             "vertex_inputs": inputs, "outputs": outputs,
             "uniforms": list(uniforms.values()), "samplers": list(samplers.values())}
+
+
+def _uniform_source(effect: Effect, prog: StageProgram, v):
+    """(parameter name, Parameter, semantic, transform state) of a uniform: an effect parameter;
+    or a transform of fxc's fixed-function vertex shader, which takes the value of the parameter
+    its state names, or else the host's by SAS semantic (its own name is the parameter's)."""
+    t = next((t for t in prog.fixed_function or () if t.uniform == v.name), None)
+    if t is None:
+        param = effect.parameter(v.name)
+        return v.name, param, param.semantic if param else None, None
+    if isinstance(t.value, Ref):
+        param = effect.parameter(t.value.name)
+        return t.value.name, param, param.semantic if param else None, t.state
+    return v.name, None, t.semantic, t.state
+
+
+def _transform_json(effect: Effect, t) -> dict:
+    """Where fxc's fixed-function vertex shader takes one transform from."""
+    out = {"state": t.state, "glsl": None if t.constant else glsl_name(t.uniform)}
+    if isinstance(t.value, Ref):
+        param = effect.parameter(t.value.name)
+        out.update(source="parameter", parameter=t.value.name, semantic=param.semantic if param else None)
+    elif t.constant:
+        out.update(source="constant", value=value_json(t.value))
+    else:
+        out.update(source="host", semantic=t.semantic)
+    return out
 
 
 def effect_json(effect: Effect, target: str, passes: list) -> dict:

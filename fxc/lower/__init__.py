@@ -17,6 +17,7 @@ from dataclasses import replace
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
 from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
+from .fixed_function import FixedVertexShader
 from .interface import pixel_interface, vertex_interface
 from .program import StageProgram
 from .samplers import collect_samplers
@@ -100,13 +101,15 @@ def _with_initialisers(module: ir.Module, functions: list, gvars: list, nodes: B
         gvars = [by_uid[uid].var for uid in sorted(have_vars, key=order.__getitem__)]
 
 
-def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass) -> dict[str, StageProgram]:
+def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass,
+               fixed: FixedVertexShader | None = None) -> dict[str, StageProgram]:
+    """fixed: the vertex shader fxc made for a pass that has none (Direct3D 9 fixed-function)."""
     programs: dict[str, StageProgram] = {}
     nodes = BodyNodes()  # the stages share helper functions
     vs = p.shader("vs")
     vs_outputs = {}
-    if vs is not None:
-        programs["vs"] = lower_stage(module, effect, vs, nodes=nodes)
+    if vs is not None or fixed is not None:
+        programs["vs"] = lower_stage(module, effect, vs, nodes=nodes) if vs is not None else fixed.program()
         for accs in programs["vs"].outputs_by_param.values():
             for a in accs:
                 if a.var is not None:
@@ -125,6 +128,9 @@ def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:
     order = module.global_order
     by_uid = module.globals_by_uid
     shared = [by_uid[uid].var for uid in sorted((u for u in used if u in order), key=order.__getitem__)]
+    for v in (v for prog in programs.values() for v in prog.uniforms if v.uid not in order):
+        if all(v.uid != s.uid for s in shared):  # fxc's fixed-function vertex shader: a module of its own
+            shared.append(v)
     keys: list = []
     for prog in programs.values():
         keys += [k for k in prog.samplers if k not in keys]

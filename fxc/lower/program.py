@@ -68,3 +68,4 @@ class StageProgram:
     inputs_by_param: dict = field(default_factory=dict)   # param uid -> [Access]
     outputs_by_param: dict = field(default_factory=dict)  # param uid or "return" -> [Access]
     pass_uniforms: list[ir.Variable] = field(default_factory=list)  # every stage's, for one block
+    fixed_function: tuple | None = None          # fxc's fixed-function vertex shader: its Transforms (fixed_function.py)

@@ -14,7 +14,9 @@ Host rules (reference/DXSAS.md §4.3):
   targets.  `Draw=Buffer` draws the full-screen quad of fxc/runtime/meshes.py.
 - GL samples at pixel centres, so the Direct3D 9 half-texel offset that FX Composer's Quad.fxh
   adds through `QuadTexOffset` is set to 0 unless the caller sets it (DXSAS.md §4.4, option a).
-- A vertex input the mesh has no stream for reads GL's default (0, 0, 0, 1), with a warning.
+- A vertex input the mesh has no stream for reads GL's default (0, 0, 0, 1), with a warning; but
+  the colours of fxc's fixed-function vertex shader take Direct3D 9's defaults (the reflection's
+  `default`: diffuse white, specular 0), without one.
 """
 
 from __future__ import annotations
@@ -507,8 +509,9 @@ class EffectRunner:
             profile = next(iter(info["stages"].values()))["profile"]
             d3d10 = int(profile.split("_")[1]) >= 4 if "_" in profile else False
             objects = {n: S.bind_refs(f, values) for n, f in compiled.objects.items()}
+            emulated = _fixed_function_states(info)
             state = S.resolve(S.bind_refs(info["states"], values), objects, d3d10,
-                              lambda m: self.warn(f"technique '{tech.name}', pass '{p.name}': {m}"))
+                              lambda m: self.warn(f"technique '{tech.name}', pass '{p.name}': {m}"), emulated)
             compiled.state_cache[cache_key] = state
         bound = self._bound()
         fmt = bound[1].format if bound[1] is not None else DEFAULT_DEPTH
@@ -578,6 +581,8 @@ class EffectRunner:
                 if name not in prog:
                     continue
                 data = mesh.streams.get(sem)
+                if data is None and "default" in attr:  # fixed-function: Direct3D's value for a missing colour
+                    data = np.tile(np.asarray(attr["default"], "f4"), (mesh.vertex_count, 1))
                 if data is None:
                     self.warn(f"the mesh '{mesh.name}' has no {sem} stream: attribute '{name}' reads (0, 0, 0, 1)")
                     continue
@@ -588,6 +593,16 @@ class EffectRunner:
             vao.extra = [b for b, _, _ in content] + ([index] if index is not None else [])
             compiled.vaos[key] = vao
         vao.render(moderngl.TRIANGLE_STRIP if mesh.primitive == "triangle_strip" else moderngl.TRIANGLES)
+
+
+def _fixed_function_states(info: dict) -> set[str]:
+    """The pass states fxc's fixed-function vertex shader carries out, for a pass that has one:
+    the transforms, and Lighting = FALSE (the shader passes the vertex colours through)."""
+    vertex = info["stages"].get("vertex", {})
+    if not vertex.get("fixed_function"):
+        return set()
+    unlit = any(s["name"] == "Lighting" and s["value"] is False for s in info["states"])
+    return {t["state"] for t in vertex["transforms"]} | ({"Lighting"} if unlit else set())
 
 
 _BIAS_PROBE_UNITS = 4096.0

@@ -189,9 +189,11 @@ def bind_refs(states: list[dict], values: dict) -> list[dict]:
     return out
 
 
-def resolve(states: list[dict], objects: dict[str, list[dict]], d3d10: bool, warn) -> GLState:
+def resolve(states: list[dict], objects: dict[str, list[dict]], d3d10: bool, warn,
+            emulated: set[str] = frozenset()) -> GLState:
     """The GL state of one draw of a pass (reflection `states`, parameter references bound;
-    `objects`: state objects' fields by name, also bound)."""
+    `objects`: state objects' fields by name, also bound; `emulated`: the states the compiled
+    shaders implement, such as the transforms of fxc's fixed-function vertex shader)."""
     shadow = dict(defaults("pass"))
     per_target: dict = {}
     if d3d10:
@@ -201,7 +203,7 @@ def resolve(states: list[dict], objects: dict[str, list[dict]], d3d10: bool, war
     _unfold(states, objects, shadow, per_target, warn)
     for s in states:
         name = s["name"]
-        if name in HONOURED or s.get("index") not in (None, 0):
+        if name in HONOURED or name in emulated or s.get("index") not in (None, 0):
             continue
         if name in INHERENT:
             if INHERENT[name] is not None and s["value"] != INHERENT[name]:

@@ -13,7 +13,7 @@ from ..diagnostics import Note
 from ..effect import Annotation, Effect, Parameter, Pass, Preshader, Ref, ScriptCommand, ShaderBinding, \
     StateAssignment, Technique
 from ..syntax import ast as A
-from . import ir, states
+from . import fixed_function, ir, states
 from . import types as T
 from .check import Checker, FunctionGroup
 from .entry import EntryChecker
@@ -269,17 +269,25 @@ class EffectBuilder:
             if x is not None:
                 assigned.append(x)
         where = f"pass '{name}' of technique '{tech_name}'"
-        if {"vs-failed", "ps-failed"} & nulls or self.single_stage:
+        d3d9 = t.keyword == "technique"
+        fixed = None
+        if {"vs-failed", "ps-failed"} & nulls or self.single_stage or "cs" in shaders:
             pass
-        elif "vs" not in shaders and "cs" not in shaders:
-            self.error("unsupported", f"{where} has no vertex shader: fixed-function vertex processing is not "
-                       "supported; set VertexShader = compile vs_3_0 ...", p.span)
-        elif "ps" not in shaders and (t.keyword == "technique" or "ps" not in nulls):
-            self.error("unsupported", f"{where} has no pixel shader: fixed-function pixel processing is not "
-                       "supported; set PixelShader = compile ps_3_0 ...", p.span)
+        elif "vs" not in shaders and not d3d9:
+            self.error("unsupported", f"{where} has no vertex shader: Direct3D 10 and later have no fixed-function "
+                       "vertex processing; set one with SetVertexShader(CompileShader(vs_4_0, VS()))", p.span)
+        elif "ps" not in shaders and (d3d9 or "ps" not in nulls):
+            self.error("unsupported", f"{where} has no pixel shader: fixed-function pixel processing (the texture "
+                       "stage states) is not supported; set PixelShader = compile ps_2_0 ...", p.span)
+        elif "vs" not in shaders and profile_model(shaders["ps"][0].profile) >= 4.0:
+            self.error("unsupported", f"{where} has no vertex shader and a {shaders['ps'][0].profile} pixel shader: "
+                       "shader model 4 runs on Direct3D 10, which has no fixed-function vertex processing; set "
+                       "VertexShader = compile vs_4_0 ...", p.span)
+        elif "vs" not in shaders:
+            fixed = fixed_function.check_pass(self, shaders["ps"], assigned, where, p.span)
         self.entries.check_pass(list(shaders.values()), where)
         bindings = tuple(b for b, _ in shaders.values())
-        return Pass(name, annos, bindings, tuple(assigned), script, p.span)
+        return Pass(name, annos, bindings, tuple(assigned), script, p.span, fixed)
 
     def set_shader(self, stage: str, e: A.Expr, shaders, nulls) -> None:
         b = self.shader_value(stage, e)
