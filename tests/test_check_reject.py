@@ -1192,16 +1192,62 @@ CASES = [
      '^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'
      "fxc: note: in pass 'P' of technique 'T'\n"),
     # ---- techniques and passes
-    ('fixed_function_vertex',
+    ('no_shader_at_all',
      'technique T { pass P { CullMode = None; } }',
-     "t.fx:1:15: error: pass 'P' of technique 'T' has no vertex shader: fixed-function vertex processing is not supported; set VertexShader = compile vs_3_0 ... [unsupported]\n"
+     "t.fx:1:15: error: pass 'P' of technique 'T' has no pixel shader: fixed-function pixel processing (the texture stage states) is not supported; set PixelShader = compile ps_2_0 ... [unsupported]\n"
      'technique T { pass P { CullMode = None; } }\n'
      '              ^~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
     ('fixed_function_pixel',
      'float4 VS(float4 p : POSITION) : POSITION { return p; }\ntechnique T { pass P { VertexShader = compile vs_3_0 VS(); } }',
-     "t.fx:2:15: error: pass 'P' of technique 'T' has no pixel shader: fixed-function pixel processing is not supported; set PixelShader = compile ps_3_0 ... [unsupported]\n"
+     "t.fx:2:15: error: pass 'P' of technique 'T' has no pixel shader: fixed-function pixel processing (the texture stage states) is not supported; set PixelShader = compile ps_2_0 ... [unsupported]\n"
      'technique T { pass P { VertexShader = compile vs_3_0 VS(); } }\n'
      '              ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('d3d10_pass_without_vertex_shader',
+     'float4 PS() : SV_Target { return 1; }\ntechnique10 T { pass P { SetVertexShader(NULL); SetPixelShader(CompileShader(ps_4_0, PS())); } }',
+     "t.fx:2:17: error: pass 'P' of technique 'T' has no vertex shader: Direct3D 10 and later have no fixed-function vertex processing; set one with SetVertexShader(CompileShader(vs_4_0, VS())) [unsupported]\n"
+     'technique10 T { pass P { SetVertexShader(NULL); SetPixelShader(CompileShader(ps_4_0, PS())); } }\n'
+     '                ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('d3d11_pass_without_vertex_shader',
+     'float4 PS() : SV_Target { return 1; }\ntechnique11 T { pass P { SetPixelShader(CompileShader(ps_5_0, PS())); } }',
+     "t.fx:2:17: error: pass 'P' of technique 'T' has no vertex shader: Direct3D 10 and later have no fixed-function vertex processing; set one with SetVertexShader(CompileShader(vs_4_0, VS())) [unsupported]\n"
+     'technique11 T { pass P { SetPixelShader(CompileShader(ps_5_0, PS())); } }\n'
+     '                ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('shader_model_4_pixel_shader_without_vertex_shader',
+     'float4 PS() : SV_Target { return 1; }\ntechnique T { pass P { PixelShader = compile ps_4_0 PS(); } }',
+     "t.fx:2:15: error: pass 'P' of technique 'T' has no vertex shader and a ps_4_0 pixel shader: shader model 4 runs on Direct3D 10, which has no fixed-function vertex processing; set VertexShader = compile vs_4_0 ... [unsupported]\n"
+     'technique T { pass P { PixelShader = compile ps_4_0 PS(); } }\n'
+     '              ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('fixed_function_has_no_normal',
+     'float4 PS(float3 n : NORMAL0) : COLOR0 { return n.xyzz; }\ntechnique T { pass P { Lighting = false; PixelShader = compile ps_3_0 PS(); } }',
+     "t.fx:2:56: warning: pass 'P' of technique 'T' has a ps_3_0 pixel shader and no vertex shader: Direct3D 9 draws shader model 3 only with a vs_3_0 vertex shader, not with fixed-function vertex processing; fxc draws it with its fixed-function vertex shader [fixed-function]\n"
+     'technique T { pass P { Lighting = false; PixelShader = compile ps_3_0 PS(); } }\n'
+     '                                                       ^~~~~~~~~~~~~~~~~~~\n'
+     "t.fx:1:11: error: pixel shader input 'n' (NORMAL0) has no source: pass 'P' of technique 'T' has no vertex shader, and Direct3D 9's fixed-function vertex processing writes only COLOR0-1 and TEXCOORD0-7; give the pass a vertex shader that writes it [unmatched-varying]\n"
+     'float4 PS(float3 n : NORMAL0) : COLOR0 { return n.xyzz; }\n'
+     '          ^~~~~~~~~~~~~~~~~~\n'),
+    ('fixed_function_has_eight_texcoords',
+     'float4 PS(float2 uv : TEXCOORD8) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { PixelShader = compile ps_3_0 PS(); } }',
+     "t.fx:2:38: warning: pass 'P' of technique 'T' has a ps_3_0 pixel shader and no vertex shader: Direct3D 9 draws shader model 3 only with a vs_3_0 vertex shader, not with fixed-function vertex processing; fxc draws it with its fixed-function vertex shader [fixed-function]\n"
+     'technique T { pass P { PixelShader = compile ps_3_0 PS(); } }\n'
+     '                                     ^~~~~~~~~~~~~~~~~~~\n'
+     "t.fx:1:11: error: pixel shader input 'uv' (TEXCOORD8) has no source: pass 'P' of technique 'T' has no vertex shader, and Direct3D 9's fixed-function vertex processing writes only COLOR0-1 and TEXCOORD0-7; give the pass a vertex shader that writes it [unmatched-varying]\n"
+     'float4 PS(float2 uv : TEXCOORD8) : COLOR0 { return uv.xyxy; }\n'
+     '          ^~~~~~~~~~~~~~~~~~~~~\n'),
+    ('world_transform_not_a_float4x4',
+     'float3x3 M;\nfloat4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { WorldTransform[0] = <M>; PixelShader = compile ps_2_0 PS(); } }',
+     "t.fx:3:24: error: WorldTransform takes a float4x4 parameter or a constant 4x4 matrix for the fixed-function vertex shader, and 'M' is a 'float3x3' [bad-state-value]\n"
+     'technique T { pass P { WorldTransform[0] = <M>; PixelShader = compile ps_2_0 PS(); } }\n'
+     '                       ^~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('view_transform_not_a_matrix',
+     'float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { ViewTransform = (float3x3(1, 0, 0, 0, 1, 0, 0, 0, 1)); PixelShader = compile ps_2_0 PS(); } }',
+     't.fx:2:24: error: ViewTransform takes a float4x4 parameter or a constant 4x4 matrix for the fixed-function vertex shader, not {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}} [bad-state-value]\n'
+     'technique T { pass P { ViewTransform = (float3x3(1, 0, 0, 0, 1, 0, 0, 0, 1)); PixelShader = compile ps_2_0 PS(); } }\n'
+     '                       ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('fixed_function_uniform_name_taken',
+     'float4x4 fxc_ff_view;\nfloat4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { PixelShader = compile ps_2_0 PS(); } }',
+     "t.fx:1:10: error: 'fxc_ff_view' is the name of a uniform of fxc's fixed-function vertex shader, which pass 'P' of technique 'T' uses; rename the declaration [reserved-name]\n"
+     'float4x4 fxc_ff_view;\n'
+     '         ^~~~~~~~~~~\n'),
     ('asm_vertex_shader',
      'float4 PS() : COLOR { return 1; }\ntechnique T { pass P { VertexShader = asm { vs_1_1 mov oPos, v0 }; PixelShader = compile ps_3_0 PS(); } }',
      't.fx:2:39: error: asm shaders are not supported; write the shader in HLSL [unsupported]\n'

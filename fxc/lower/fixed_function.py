@@ -56,7 +56,7 @@ def transforms(p: Pass) -> tuple[Transform, ...]:
 
 def source(ff: FixedFunctionVertex, trans: tuple[Transform, ...], row_major: set[str]) -> str:
     """The HLSL of the vertex shader.  row_major: the states whose parameter is declared row_major
-    (the uniform that takes its value reads the uploaded data the same way)."""
+    (the uniform that takes its value is declared the same way)."""
     lines = []
     for t in trans:
         if t.constant:

@@ -86,9 +86,8 @@ def check_pass(builder, ps, assigned: list[StateAssignment], where: str, span) -
         if s.name in TRANSFORMS:
             ok = _transform(c, s) and ok
         elif s.name in NOT_EMULATED:
-            c.warning("fixed-function", f"'{s.name}' is fixed-function vertex processing, which fxc's vertex shader "
-                      f"for {where} does not emulate; the pixel shader gets the vertex's colours and texture "
-                      "coordinates as they are", s.span)
+            c.warning("fixed-function", f"'{s.name}' ({_state(s.name).gl}) is not emulated by fxc's fixed-function "
+                      f"vertex shader for {where}: it has no effect", s.span)
         elif s.name in TEXTURE_COORDINATE_STATES and s.value != states.default_at(_state(s.name), s.index):
             c.warning("fixed-function", f"'{s.name}[{s.index or 0}] = {s.text}' is not emulated by fxc's fixed-function "
                       f"vertex shader for {where}: TEXCOORD{s.index or 0} is the vertex's TEXCOORD{s.index or 0}, "
@@ -131,7 +130,7 @@ def _lighting(c, assigned, outputs, ins, where: str, span) -> None:
         return
     reader = next(v for v in ins if semantics.canonical(v.semantic) == colours[0])
     said = "Lighting left at TRUE (Direct3D's default)" if last is None else f"Lighting = {last.text}"
-    c.warning("fixed-function", f"{where}: fixed-function lighting is not emulated: with {said} Direct3D 9 computes "
+    c.warning("fixed-function", f"{where}: fixed-function lighting is not emulated: with {said}, Direct3D 9 computes "
               f"{' and '.join(colours)} from the material and the lights; fxc passes the vertex's colours through, "
               "as with Lighting = FALSE (set Lighting = FALSE to say so)",
               last.span if last is not None else span, Note(f"the pixel shader reads {colours[0]} here", reader.span))
