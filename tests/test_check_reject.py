@@ -1238,6 +1238,16 @@ CASES = [
      "t.fx:3:24: error: WorldTransform takes a float4x4 parameter or a constant 4x4 matrix for the fixed-function vertex shader, and 'M' is a 'float3x3' [bad-state-value]\n"
      'technique T { pass P { WorldTransform[0] = <M>; PixelShader = compile ps_2_0 PS(); } }\n'
      '                       ^~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('world_transform_a_static_variable',
+     'static float4x4 M = {1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1};\nfloat4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { WorldTransform[0] = <M>; PixelShader = compile ps_2_0 PS(); } }',
+     "t.fx:3:24: error: WorldTransform takes a float4x4 parameter or a constant 4x4 matrix for the fixed-function vertex shader, and 'M' is a static variable, not a parameter [bad-state-value]\n"
+     'technique T { pass P { WorldTransform[0] = <M>; PixelShader = compile ps_2_0 PS(); } }\n'
+     '                       ^~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('world_transform_an_array_element',
+     'float4x4 M[2];\nfloat4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { WorldTransform[0] = (M[1]); PixelShader = compile ps_2_0 PS(); } }',
+     "t.fx:3:24: error: WorldTransform takes a float4x4 parameter or a constant 4x4 matrix for the fixed-function vertex shader, and 'M[1]' is an array element [bad-state-value]\n"
+     'technique T { pass P { WorldTransform[0] = (M[1]); PixelShader = compile ps_2_0 PS(); } }\n'
+     '                       ^~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
     ('view_transform_not_a_matrix',
      'float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\ntechnique T { pass P { ViewTransform = (float3x3(1, 0, 0, 0, 1, 0, 0, 0, 1)); PixelShader = compile ps_2_0 PS(); } }',
      't.fx:2:24: error: ViewTransform takes a float4x4 parameter or a constant 4x4 matrix for the fixed-function vertex shader, not {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}} [bad-state-value]\n'

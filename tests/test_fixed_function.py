@@ -181,9 +181,10 @@ WARNINGS = [
      "does not emulate (it applies WorldTransform[0]) [fixed-function]\n"
      "technique T { pass P { FogVertexMode = Linear; VertexBlend = Tweening; TexCoordIndex[0] = 1; WorldTransform[2] = <M>; PixelShader = compile ps_2_0 PS(); } }\n"
      "                                                                                             ^~~~~~~~~~~~~~~~~~~~~~~~\n"),
-    ("default_texture_stage_states_are_silent",
+    ("states_at_their_defaults_are_silent",
      "float4 PS(float2 uv : TEXCOORD1) : COLOR0 { return uv.xyxy; }\n"
-     "technique T { pass P { TexCoordIndex[1] = 1; TextureTransformFlags[1] = Disable; PixelShader = compile ps_2_0 PS(); } }",
+     "technique T { pass P { TexCoordIndex[1] = 1; TextureTransformFlags[1] = Disable; FogEnable = FALSE; "
+     "VertexBlend = Disable; SpecularEnable = FALSE; PixelShader = compile ps_2_0 PS(); } }",
      ""),
     ("shader_model_3_pixel_shader",
      "float4 PS(float2 uv : TEXCOORD0) : COLOR0 { return uv.xyxy; }\n"

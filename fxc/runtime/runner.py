@@ -601,7 +601,7 @@ def _fixed_function_states(info: dict) -> set[str]:
     vertex = info["stages"].get("vertex", {})
     if not vertex.get("fixed_function"):
         return set()
-    unlit = any(s["name"] == "Lighting" and s["value"] is False for s in info["states"])
+    unlit = any(s["name"] == "Lighting" and not isinstance(s["value"], dict) and not s["value"] for s in info["states"])
     return {t["state"] for t in vertex["transforms"]} | ({"Lighting"} if unlit else set())
 
 

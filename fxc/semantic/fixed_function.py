@@ -12,6 +12,8 @@ parameter or a constant matrix, and every fixed-function vertex state the shader
 
 from __future__ import annotations
 
+import math
+
 from ..diagnostics import Note
 from ..effect import FixedFunctionVertex, Ref, StateAssignment
 from . import semantics, states
@@ -33,9 +35,9 @@ TRANSFORMS = {
 # Direct3D 9's values for a colour the vertex does not have: diffuse opaque white, specular 0
 VERTEX_DEFAULTS = {"COLOR0": (1.0, 1.0, 1.0, 1.0), "COLOR1": (0.0, 0.0, 0.0, 0.0)}
 
-# fixed-function vertex states the generated shader does not emulate (Lighting is checked on its
-# own: it is on by default); texture stage states that change the coordinates are checked against
-# their per-stage defaults
+# fixed-function states the generated shader does not emulate (Lighting is checked on its own: it
+# is on by default), each reported where a pass gives it another value than Direct3D's default
+# (per stage for the texture stage states that change the coordinates)
 NOT_EMULATED = (
     "Ambient", "ColorVertex", "LocalViewer", "NormalizeNormals", "SpecularEnable", "DiffuseMaterialSource",
     "SpecularMaterialSource", "AmbientMaterialSource", "EmissiveMaterialSource",
@@ -43,7 +45,7 @@ NOT_EMULATED = (
     "LightType", "LightDiffuse", "LightSpecular", "LightAmbient", "LightPosition", "LightDirection",
     "LightRange", "LightFalloff", "LightAttenuation0", "LightAttenuation1", "LightAttenuation2",
     "LightTheta", "LightPhi", "LightEnable",
-    "FogVertexMode", "RangeFogEnable",
+    "FogEnable", "FogColor", "FogTableMode", "FogVertexMode", "FogStart", "FogEnd", "FogDensity", "RangeFogEnable",
     "VertexBlend", "IndexedVertexBlendEnable", "TweenFactor",
     "PointScaleEnable", "PointScale_A", "PointScale_B", "PointScale_C",
     "TextureTransform",
@@ -85,10 +87,10 @@ def check_pass(builder, ps, assigned: list[StateAssignment], where: str, span) -
     for s in assigned:
         if s.name in TRANSFORMS:
             ok = _transform(c, s) and ok
-        elif s.name in NOT_EMULATED:
+        elif s.name in NOT_EMULATED and _changes(s):
             c.warning("fixed-function", f"'{s.name}' ({_state(s.name).gl}) is not emulated by fxc's fixed-function "
                       f"vertex shader for {where}: it has no effect", s.span)
-        elif s.name in TEXTURE_COORDINATE_STATES and s.value != states.default_at(_state(s.name), s.index):
+        elif s.name in TEXTURE_COORDINATE_STATES and _changes(s):
             c.warning("fixed-function", f"'{s.name}[{s.index or 0}] = {s.text}' is not emulated by fxc's fixed-function "
                       f"vertex shader for {where}: TEXCOORD{s.index or 0} is the vertex's TEXCOORD{s.index or 0}, "
                       "untransformed", s.span)
@@ -107,13 +109,19 @@ def _transform(c, s: StateAssignment) -> bool:
     if isinstance(v, Ref):
         sym = c.globals.lookup(v.name)
         t = getattr(sym, "type", None)
-        if v.index is None and t == T.Matrix(T.Kind.FLOAT, 4, 4):
+        if v.index is None and t == T.Matrix(T.Kind.FLOAT, 4, 4) and sym.storage == "global":
             return True
-        what = f"'{v.name}[{v.index}]'" if v.index is not None else f"'{v.name}' is a '{t}'"
+        if v.index is not None:
+            what = f"'{v.name}[{v.index}]' is an array element"
+        elif t == T.Matrix(T.Kind.FLOAT, 4, 4):
+            what = f"'{v.name}' is a {sym.storage} variable, not a parameter"
+        else:
+            what = f"'{v.name}' is a '{t}'"
         c.error("bad-state-value", f"{s.name} takes a float4x4 parameter or a constant 4x4 matrix for the "
                 f"fixed-function vertex shader, and {what}", s.span)
         return False
-    if isinstance(v, tuple) and len(v) == 4 and all(isinstance(r, tuple) and len(r) == 4 for r in v):
+    if isinstance(v, tuple) and len(v) == 4 and all(isinstance(r, tuple) and len(r) == 4 for r in v) \
+            and all(math.isfinite(x) for r in v for x in r):
         return True
     c.error("bad-state-value", f"{s.name} takes a float4x4 parameter or a constant 4x4 matrix for the "
             f"fixed-function vertex shader, not {s.text}", s.span)
@@ -134,6 +142,12 @@ def _lighting(c, assigned, outputs, ins, where: str, span) -> None:
               f"{' and '.join(colours)} from the material and the lights; fxc passes the vertex's colours through, "
               "as with Lighting = FALSE (set Lighting = FALSE to say so)",
               last.span if last is not None else span, Note(f"the pixel shader reads {colours[0]} here", reader.span))
+
+
+def _changes(s: StateAssignment) -> bool:
+    """Whether an assignment may give a state another value than Direct3D's default (what the
+    generated shader does); a parameter's value is known only when the pass is drawn."""
+    return isinstance(s.value, Ref) or s.value != states.default_at(_state(s.name), s.index)
 
 
 def _model(profile: str) -> float:
