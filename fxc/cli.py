@@ -234,6 +234,8 @@ def cmd_render(args) -> int:
     runner, status = _open_runner(args, size)
     if runner is None:
         return status
+    if runner.diagnostics:  # the compile's warnings: `fxc check` would print them too
+        _emit(runner.diagnostics, args.diagnostics_format)
     from .runtime.params import check_params
 
     try:

@@ -97,6 +97,19 @@ def test_render_cli_writes_a_png_and_checks_set(tmp_path, capsys):
     assert main(["render", effect, "--size", "big", "-o", str(out)]) == 2
 
 
+def test_render_cli_prints_the_compile_warnings(tmp_path, capsys):
+    """Warnings of the compile (here: fixed-function lighting, which fxc does not emulate) are
+    printed by `fxc render` as `fxc check` prints them, located, once."""
+    f = tmp_path / "sprite.fx"
+    f.write_text("float4 PS(float4 c : COLOR0) : COLOR0 { return c; }\n"
+                 "technique T { pass P { PixelShader = compile ps_2_0 PS(); } }\n")
+    assert main(["render", str(f), "--size", "8x8", "--mesh", "quad", "-o", str(tmp_path / "o.png")]) == 0
+    err = capsys.readouterr().err
+    assert err.count(f"{f}:2:15: warning: ") == 1 and "[fixed-function]" in err
+    assert main(["check", str(f)]) == 0
+    assert capsys.readouterr().err == err
+
+
 def test_resource_names_leading_out_of_the_effect_tree_are_refused(tmp_path):
     outside = tmp_path / "secret.png"
     Image.fromarray(np.full((2, 2, 4), 255, "u1"), "RGBA").save(outside)

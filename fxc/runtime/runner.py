@@ -83,6 +83,7 @@ class _Compiled:
         if not result.ok:
             raise RenderError(render_all(result.diags))
         self.path, self.effect, self.reflection = path, result.effect, result.reflection()
+        self.diagnostics = tuple(result.diags.items)   # the compile's warnings, for the CLI to print
         self.ctx = runner.ctx
         self.programs: dict[tuple[str, str], object] = {}
         self.sources = {(cp.technique, cp.name): dict(cp.sources) for cp in result.passes}
@@ -131,6 +132,7 @@ class EffectRunner:
         self.main = _Compiled(self, self.path, options)
         self.effect = self.main.effect
         self.reflection = self.main.reflection
+        self.diagnostics = self.main.diagnostics
         self.scene_effect: _Compiled | None = None
         self.mesh = meshes.mesh(mesh) if isinstance(mesh, str) else mesh
         self.quad = meshes.fullscreen_quad()
