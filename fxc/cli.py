@@ -90,6 +90,7 @@ def cmd_compile(args) -> int:
     _emit(result.diags.items, args.diagnostics_format)
     if not result.ok:
         return EXIT_ERRORS
+    from .backend.spirv import STAGE_EXT
     from .paths import safe_file_name  # every name one file name: output stays under -o
 
     stem = safe_file_name(os.path.splitext(os.path.basename(args.file))[0])
@@ -98,7 +99,7 @@ def cmd_compile(args) -> int:
         names = {}
         base = f"{stem}.{safe_file_name(cp.technique)}.{safe_file_name(cp.name)}"
         for stage in cp.sources:
-            ext = {"vs": "vert", "ps": "frag"}[stage]
+            ext = STAGE_EXT[stage]
             if args.target == "spirv":
                 names[stage] = f"{base}.{ext}.spv"
                 outputs.append((names[stage], cp.spirv[stage]))

@@ -219,7 +219,7 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
              pass_name: str | None = None) -> CompileResult:
     from .backend.dialects import DIALECTS
     from .backend.glsl import emit_stage
-    from .lower import lower_pass
+    from .lower import lower_pass, refused_stages
 
     result = CompileResult(checked.unit, checked.diags, checked.sources, checked.file, checked.module,
                            checked.effect, target)
@@ -227,11 +227,18 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
         return result
     dialect = DIALECTS["glsl450" if target == "spirv" else target]
     passes = []
+    refused_any = False
     for t in checked.effect.techniques:
         if technique is not None and t.name != technique:
             continue
         for p in t.passes:
             if pass_name is not None and p.name != pass_name:
+                continue
+            refused = refused_stages(t, p, dialect)
+            for message, span in refused:
+                checked.diags.error("unsupported", message, span)
+            if refused:
+                refused_any = True
                 continue
             programs = lower_pass(checked.module, checked.effect, t, p)
             sources = {}
@@ -244,7 +251,7 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
     if technique is not None and not any(t.name == technique for t in checked.effect.techniques):
         names = ", ".join(t.name for t in checked.effect.techniques)
         checked.diags.error("no-technique", f"the effect has no technique '{technique}' (it has: {names})", None)
-    elif pass_name is not None and not passes:
+    elif pass_name is not None and not passes and not refused_any:
         checked.diags.error("no-pass", f"no pass '{pass_name}' in the selected techniques", None)
     result.passes = passes
     return result

@@ -24,6 +24,7 @@ from ..semantic import types as T
 from ..semantic.fold import NotConstant, convert, flatten, fold
 from ..semantic.values import componentwise
 from ..semantic.types import Kind
+from ..lower.interface import is_output_stream
 from ..lower.program import Access, StageProgram
 from . import helpers
 from .dialects import Dialect
@@ -646,6 +647,11 @@ class Emitter:
         return t.fields[k].type if k < len(t.fields) else None
 
     def e_Call(self, e: ir.Call):
+        if any(is_output_stream(p.type) for p in e.func.params):
+            # GLSL has no stream values: a geometry shader's helpers emit through its outputs
+            keep = [k for k, p in enumerate(e.func.params) if not is_output_stream(p.type)]
+            e = replace(e, func=replace(e.func, params=tuple(e.func.params[k] for k in keep)),
+                        args=tuple(e.args[k] for k in keep))
         directions = [p.direction for p in e.func.params]
         self.refuse_matrix_swizzle_out(e.args, directions)
         if self.converted_out_arguments(e.args, directions):
@@ -999,8 +1005,10 @@ class Emitter:
 
     def texture_method(self, e: ir.MethodCall) -> str:
         obj_t = e.obj.type
+        if is_output_stream(obj_t) and self.p.stage == "gs":
+            return self.append() + f"({self.expr(e.args[0], ASSIGN)})" if e.name == "Append" else "EndPrimitive()"
         if isinstance(obj_t, T.Object):
-            raise Unsupported(f"geometry shader stream method '{e.name}' is not supported", e.span)
+            raise Unsupported(f"'{obj_t.kind}' method '{e.name}' is not supported", e.span)
         tvar = e.obj.var if isinstance(e.obj, ir.VarRef) else None
         if tvar is None:
             raise Unsupported("texture methods on expressions other than a texture parameter are not supported", e.span)
@@ -1389,7 +1397,7 @@ class Emitter:
 
     def function(self, fn: ir.Function) -> None:
         outer = dict(self.names)  # locals are named per function; globals stay
-        params = ", ".join(self.param(p, fn) for p in fn.decl.params)
+        params = ", ".join(self.param(p, fn) for p in fn.decl.params if not is_output_stream(p.type))
         self.line(f"{self.type(fn.decl.return_type)} {self.fn_names[fn.decl.uid]}({params})")
         self.s_Block(fn.body)
         self.line("")

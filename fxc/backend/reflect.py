@@ -10,7 +10,7 @@ from ..semantic import types as T
 from ..lower.program import StageProgram
 from .names import glsl_name
 
-STAGE_NAMES = {"vs": "vertex", "ps": "pixel"}
+STAGE_NAMES = {"vs": "vertex", "gs": "geometry", "ps": "pixel"}
 SCHEMA_VERSION = 1
 
 

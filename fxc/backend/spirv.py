@@ -34,7 +34,7 @@ def find_tool(name: str) -> str:
                       f"or put it on PATH")
 
 
-STAGE_EXT = {"vs": "vert", "ps": "frag"}
+STAGE_EXT = {"vs": "vert", "gs": "geom", "ps": "frag"}  # glslang knows the stage by the extension
 
 
 def compile_glsl(source: str, stage: str, *, target_env: str = "vulkan1.0") -> tuple[bytes | None, str]:

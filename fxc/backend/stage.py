@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from ..semantic import ir
 from ..semantic import types as T
+from ..lower.interface import is_output_stream
 from ..lower.program import Access
 from .glsl import ASSIGN, Emitter, Unsupported, float_literal, levels_uniform
 from .names import glsl_name
@@ -25,6 +26,7 @@ class StageWriter(Emitter):
         for g in p.consts + p.statics:
             self.names[g.var.uid] = glsl_name(g.var.name)
         body_lines = self.functions_and_main()
+        geometry = self.geometry_lines()
         out = [self.d.version]
         out += [f"#extension {e} : require" for e in sorted(self.extensions)]
         if self.d.es:
@@ -34,6 +36,7 @@ class StageWriter(Emitter):
             declared = {self.sampler_type(b.glsl_type) for b in p.samplers.values()}
             out += [f"precision highp {t};" for t in sorted(declared - _ES_PRECISION_TYPES)]
         out.append("")
+        out += geometry
         for st in p.structs:
             out.append(f"struct {self.type(st)}")
             out.append("{")
@@ -66,6 +69,21 @@ class StageWriter(Emitter):
         return name
 
     # ------------------------------------------------------------------ declarations
+
+    def geometry_lines(self) -> list[str]:
+        """A geometry shader's primitive layouts (before the declarations that use them)."""
+        g = self.p.geometry
+        if g is None:
+            return []
+        invocations = ""
+        if g.invocations is not None:
+            if self.d.gs_invocations == "":
+                raise Unsupported(f"[instance({g.invocations})] needs geometry shader invocations (GLSL 4.00), "
+                                  f"which {self.d.name} does not have", self.p.entry.decl.span)
+            if self.d.gs_invocations:
+                self.extensions.add(self.d.gs_invocations)
+            invocations = f", invocations = {g.invocations}"
+        return [f"layout({g.input}{invocations}) in;", f"layout({g.output}, max_vertices = {g.max_vertices}) out;", ""]
 
     def uniform_lines(self) -> list[str]:
         out = []
@@ -104,13 +122,13 @@ class StageWriter(Emitter):
                 if p.stage == "vs":
                     out.append(f"layout(location = {a.var.location}) in {self.type(a.var.type)} {a.var.name};")
                 else:
-                    out.append(self.varying("in", a.var))
+                    out.append(self.varying("in", a.var, "[]" if a.vertex is not None else ""))
         for accs in p.outputs_by_param.values():
             for a in accs:
                 if a.var is None or a.var.name in seen:
                     continue
                 seen.add(a.var.name)
-                if p.stage == "vs":
+                if p.stage in ("vs", "gs"):
                     out.append(self.varying("out", a.var))
                 else:
                     out.append(f"layout(location = {a.var.location}) out vec4 {a.var.name};")
@@ -118,13 +136,13 @@ class StageWriter(Emitter):
             out.append("")
         return out
 
-    def varying(self, direction: str, var) -> str:
+    def varying(self, direction: str, var, dims: str = "") -> str:
         interp = var.interpolation
         if interp == "noperspective" and self.d.es:
             interp = None
         q = f"{interp} " if interp else ""
         loc = f"layout(location = {var.location}) " if self.d.explicit_bindings and var.location is not None else ""
-        return f"{loc}{q}{direction} {self.type(var.type)} {var.name};"
+        return f"{loc}{q}{direction} {self.type(var.type)} {var.name}{dims};"
 
     # ------------------------------------------------------------------ code
 
@@ -144,7 +162,8 @@ class StageWriter(Emitter):
             if g.init is not None:
                 self.line(f"{self.names[g.var.uid]} = {self.expr(g.init, ASSIGN)};")
         args = []
-        for param in entry.decl.params:
+        params = [q for q in entry.decl.params if not is_output_stream(q.type)]  # Append writes the outputs
+        for param in params:
             name = f"fxc_{glsl_name(param.name)}"
             self.line(self.decl(param.type, name) + ";")
             for a in p.inputs_by_param.get(param.uid, ()):
@@ -155,20 +174,48 @@ class StageWriter(Emitter):
             self.line(f"{self.decl(entry.decl.return_type, 'fxc_result')} = {call};")
         else:
             self.line(call + ";")
-        for param in entry.decl.params:
+        for param in params:
             for a in p.outputs_by_param.get(param.uid, ()):
                 self.write_output(a, f"fxc_{glsl_name(param.name)}{_path(a.path)}")
         for a in p.outputs_by_param.get("return", ()):
             self.write_output(a, f"fxc_result{_path(a.path)}")
-        if p.stage == "vs":
-            # Direct3D clip space to GL's / Vulkan's: y negated, so that Direct3D's top row is the
-            # first row in memory (GL's bottom row, Vulkan's top row); z from [0, w] to GL's
-            # [-w, w], while Vulkan's clip space already has Direct3D's [0, w]
-            self.line("gl_Position.y = -gl_Position.y;")
-            if not self.d.clip_z_zero_to_one:
-                self.line("gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
+        if p.stage == "vs" and p.converts_clip_space:
+            self.clip_space()
         self.depth -= 1
         self.line("}")
+
+    def clip_space(self) -> None:
+        """Direct3D clip space to GL's / Vulkan's: y negated, so that Direct3D's top row is the
+        first row in memory (GL's bottom row, Vulkan's top row); z from [0, w] to GL's [-w, w],
+        while Vulkan's clip space already has Direct3D's [0, w].  The last stage before the
+        rasteriser does it: the vertex shader, or the geometry shader at each vertex it emits
+        (then the vertex shader hands it Direct3D's positions, as Direct3D does)."""
+        self.line("gl_Position.y = -gl_Position.y;")
+        if not self.d.clip_z_zero_to_one:
+            self.line("gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
+
+    def append(self) -> str:
+        """The function `stream.Append(v)` calls: writes v's components to the outputs by semantic
+        and emits the vertex (GLSL's outputs are undefined after EmitVertex: all are written)."""
+        name = "fxc_Append"
+        if ("append",) in self.helpers:
+            return name
+        stream = next(q for q in self.p.entry.decl.params if is_output_stream(q.type))
+        saved = self.lines, self.depth
+        self.lines, self.depth = [], 0
+        self.line(f"void {name}({self.decl(stream.type.element, 'v')})")
+        self.line("{")
+        self.depth += 1
+        for a in self.p.outputs_by_param.get(stream.uid, ()):
+            self.write_output(a, f"v{_path(a.path)}")
+        if self.p.converts_clip_space:
+            self.clip_space()
+        self.line("EmitVertex();")
+        self.depth -= 1
+        self.line("}")
+        self.helpers[("append",)] = "\n".join(self.lines)
+        self.lines, self.depth = saved
+        return name
 
     def read(self, a: Access) -> str:
         """An interface value converted to the HLSL type the entry point reads."""
@@ -184,7 +231,12 @@ class StageWriter(Emitter):
             if isinstance(t, T.Scalar) and t.kind is T.Kind.BOOL:
                 return "gl_FrontFacing"
             return self.fit("(gl_FrontFacing ? 1.0 : -1.0)", T.FLOAT, t)
-        if a.builtin in ("gl_VertexID", "gl_InstanceID", "gl_PrimitiveID"):
+        if a.vertex is not None:  # a geometry shader's input: one vertex of the primitive
+            if a.builtin is not None:
+                return self.fit(f"gl_in[{a.vertex}].{a.builtin}", T.FLOAT if a.builtin == "gl_PointSize"
+                                else T.Vector(T.Kind.FLOAT, 4), t)
+            return self.fit(f"{a.var.name}[{a.vertex}]", a.var.type, t)
+        if a.builtin in ("gl_VertexID", "gl_InstanceID", "gl_PrimitiveID", "gl_PrimitiveIDIn", "gl_InvocationID"):
             name = {"gl_VertexID": self.d.vertex_id, "gl_InstanceID": self.d.instance_id}.get(a.builtin, a.builtin)
             return self.fit(name, T.INT, t)
         if a.builtin == "unread-position":
@@ -218,6 +270,8 @@ class StageWriter(Emitter):
             self.line(f"gl_Position = {self.pad(value, t, T.Vector(T.Kind.FLOAT, 4))};")
         elif a.builtin == "gl_PointSize":
             self.line(f"gl_PointSize = float({value});")
+        elif a.builtin == "gl_PrimitiveID":
+            self.line(f"gl_PrimitiveID = int({value});")
         elif a.builtin == "gl_FragDepth":
             self.line(f"gl_FragDepth = float({value});")
         else:

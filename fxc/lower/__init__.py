@@ -17,7 +17,7 @@ from dataclasses import replace
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
 from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
-from .interface import pixel_interface, vertex_interface
+from .interface import geometry_interface, pixel_interface, vertex_interface
 from .program import StageProgram
 from .samplers import collect_samplers
 from .specialise import specialise
@@ -58,6 +58,8 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
                         structs, samplers)
     if binding.stage == "vs":
         prog.inputs_by_param, prog.outputs_by_param = vertex_interface(entry)
+    elif binding.stage == "gs":
+        prog.inputs_by_param, prog.outputs_by_param, prog.geometry = geometry_interface(entry, vs_outputs or {})
     else:
         prog.inputs_by_param, prog.outputs_by_param = pixel_interface(entry, vs_outputs or {})
         if p is not None:
@@ -100,6 +102,26 @@ def _with_initialisers(module: ir.Module, functions: list, gvars: list, nodes: B
         gvars = [by_uid[uid].var for uid in sorted(have_vars, key=order.__getitem__)]
 
 
+# the stages GL has that fxc lowers; hull, domain and compute shaders have no place in its passes
+_NO_GL_STAGE = {"hs": "hull shaders (tessellation)", "ds": "domain shaders (tessellation)",
+                "cs": "compute shaders"}
+
+
+def refused_stages(technique: Technique, p: Pass, dialect) -> list[tuple[str, object]]:
+    """(message, span) for each shader of the pass that the target cannot run: fxc lowers vertex,
+    geometry and pixel shaders, and a dialect without geometry shaders (es300) refuses those."""
+    where = f"pass '{p.name}' of technique '{technique.name}'"
+    out = []
+    for b in p.shaders:
+        if b.stage in _NO_GL_STAGE:
+            out.append((f"{_NO_GL_STAGE[b.stage]} are not supported by fxc's GL targets ({b.profile} '{b.entry}' "
+                        f"in {where})", b.span))
+        elif b.stage == "gs" and not dialect.geometry_shaders:
+            out.append((f"{dialect.name} has no geometry shaders ({b.profile} '{b.entry}' in {where}); compile "
+                        "for glsl330, glsl450 or spirv", b.span))
+    return out
+
+
 def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass) -> dict[str, StageProgram]:
     programs: dict[str, StageProgram] = {}
     nodes = BodyNodes()  # the stages share helper functions
@@ -107,15 +129,24 @@ def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass)
     vs_outputs = {}
     if vs is not None:
         programs["vs"] = lower_stage(module, effect, vs, nodes=nodes)
-        for accs in programs["vs"].outputs_by_param.values():
-            for a in accs:
-                if a.var is not None:
-                    vs_outputs[a.semantic] = a.var
+        vs_outputs = _varyings_out(programs["vs"])
+    gs = p.shader("gs")
+    if gs is not None:  # reads the vertex shader's varyings, and the pixel shader reads its own
+        programs["gs"] = lower_stage(module, effect, gs, vs_outputs, nodes=nodes)
+        vs_outputs = _varyings_out(programs["gs"])
     ps = p.shader("ps")
     if ps is not None:
         programs["ps"] = lower_stage(module, effect, ps, vs_outputs, p, nodes)
+    last = programs.get("gs") or programs.get("vs")
+    if last is not None:
+        last.converts_clip_space = True
     _share_layout(module, programs)
     return programs
+
+
+def _varyings_out(prog: StageProgram) -> dict:
+    """semantic -> InterfaceVar of the varyings a stage writes."""
+    return {a.semantic: a.var for accs in prog.outputs_by_param.values() for a in accs if a.var is not None}
 
 
 def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:

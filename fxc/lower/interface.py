@@ -3,14 +3,16 @@
 Vertex inputs become attributes named after their semantic (a_POSITION0, a_TEXCOORD0), so a
 runtime binds meshes by semantic.  Varyings between the stages are matched by semantic too and
 are four-component, as Direct3D's interpolator registers are; each side reads or writes the
-components its HLSL type has.  Fragment outputs COLORn / SV_Targetn get location n.
+components its HLSL type has.  Fragment outputs COLORn / SV_Targetn get location n.  A geometry
+shader reads the vertex shader's varyings as arrays (v_TEXCOORD0[k]) and writes its own
+(g_TEXCOORD0), which the pixel shader then reads.
 """
 
 from __future__ import annotations
 
 from ..semantic import ir, semantics
 from ..semantic import types as T
-from .program import Access, InterfaceVar
+from .program import Access, GeometryLayout, InterfaceVar
 
 _INTERP = {"nointerpolation": "flat", "noperspective": "noperspective", "centroid": "centroid",
            "sample": "sample"}
@@ -91,10 +93,90 @@ def _vertex_outputs(parts, varyings) -> list[Access]:
     return accs
 
 
+# a geometry shader's input primitive (the parameter's modifier) and output stream, in GLSL's words
+PRIMITIVES = {"point": ("points", 1), "line": ("lines", 2), "triangle": ("triangles", 3),
+              "lineadj": ("lines_adjacency", 4), "triangleadj": ("triangles_adjacency", 6)}
+STREAMS = {"PointStream": "points", "LineStream": "line_strip", "TriangleStream": "triangle_strip"}
+_GS_INPUT_BUILTINS = {"POSITION": "gl_Position", "SV_POSITION": "gl_Position", "PSIZE": "gl_PointSize"}
+_GS_SYSTEM_INPUTS = {"SV_PRIMITIVEID": "gl_PrimitiveIDIn", "SV_GSINSTANCEID": "gl_InvocationID"}
+
+
+def primitive_of(param: ir.Variable) -> str | None:
+    return next((m for m in param.modifiers if m in PRIMITIVES), None)
+
+
+def is_output_stream(t: T.Type) -> bool:
+    return isinstance(t, T.Object) and t.kind in STREAMS
+
+
+def geometry_interface(entry: ir.Function, vs_outputs: dict):
+    """A geometry shader's inputs (the primitive's vertices, read from the vertex shader's
+    varyings by semantic, and system values), its output stream's vertex as varyings, and its
+    primitive layout.  The entry point was checked (entry.py): one primitive array, one stream."""
+    inputs: dict = {}
+    outputs: dict = {}
+    taken = {v.location for v in vs_outputs.values() if v.location is not None}
+    free = (k for k in range(64 + len(taken)) if k not in taken)
+    unmatched: dict[str, InterfaceVar] = {}
+    layout_in, layout_out = "points", "points"
+    for p in entry.decl.params:
+        if is_output_stream(p.type):
+            layout_out = STREAMS[p.type.kind]
+            parts: list = []
+            _flatten(p.type.element, None, (), (), parts)
+            outputs[p.uid] = _geometry_outputs(parts)
+            continue
+        primitive = primitive_of(p)
+        accs = []
+        if primitive is not None and isinstance(p.type, T.Array):
+            layout_in = PRIMITIVES[primitive][0]
+            for k in range(p.type.size or 0):
+                parts = []
+                _flatten(p.type.element, p.semantic, (k,), p.modifiers, parts)
+                for path, t, sem, mods in parts:
+                    builtin = _GS_INPUT_BUILTINS.get(semantics.split(sem)[0])
+                    if builtin is not None:
+                        accs.append(Access(path, t, sem, builtin=builtin, vertex=k))
+                        continue
+                    var = vs_outputs.get(sem) or unmatched.get(sem)
+                    if var is None:
+                        var = unmatched[sem] = InterfaceVar(f"v_{sem}", sem, _varying_type(t), next(free, None),
+                                                            _interp(t, mods))
+                    accs.append(Access(path, t, sem, var, vertex=k))
+        else:
+            parts = []
+            _flatten(p.type, p.semantic, (), p.modifiers, parts)
+            accs = [Access(path, t, sem, builtin=_GS_SYSTEM_INPUTS[semantics.split(sem)[0]])
+                    for path, t, sem, mods in parts]
+        inputs[p.uid] = accs
+    attrs = dict(entry.decl.attributes)
+    count = attrs.get("maxvertexcount", (1,))[0]
+    instances = attrs.get("instance", (None,))[0]
+    layout = GeometryLayout(layout_in, layout_out, int(count), int(instances) if instances is not None else None)
+    return inputs, outputs, layout
+
+
+def _geometry_outputs(parts) -> list[Access]:
+    accs = []
+    varyings = iter(range(64))
+    for path, t, sem, mods in parts:
+        base = semantics.split(sem)[0]
+        if base in ("POSITION", "SV_POSITION"):
+            accs.append(Access(path, t, sem, builtin="gl_Position"))
+        elif base == "PSIZE":
+            accs.append(Access(path, t, sem, builtin="gl_PointSize"))
+        elif base == "SV_PRIMITIVEID":
+            accs.append(Access(path, t, sem, builtin="gl_PrimitiveID"))
+        else:
+            accs.append(Access(path, t, sem, InterfaceVar(f"g_{sem}", sem, _varying_type(t), next(varyings),
+                                                          _interp(t, mods))))
+    return accs
+
+
 def pixel_interface(entry: ir.Function, vs_outputs: dict):
-    """vs_outputs: the paired vertex shader's outputs (semantic -> InterfaceVar), for types.
-    An input no vertex output matches (one a geometry shader writes) gets the next free varying
-    location: Vulkan GLSL needs one on every varying."""
+    """vs_outputs: the outputs of the stage before (the vertex or geometry shader: semantic ->
+    InterfaceVar).  An input no output matches gets the next free varying location: Vulkan GLSL
+    needs one on every varying."""
     inputs: dict = {}
     outputs: dict = {}
     taken = {v.location for v in vs_outputs.values() if v.location is not None}

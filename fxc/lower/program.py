@@ -38,6 +38,7 @@ class Access:
     semantic: str
     var: InterfaceVar | None = None
     builtin: str | None = None
+    vertex: int | None = None     # a geometry shader input: which vertex of the primitive
 
 
 @dataclass(frozen=True)
@@ -53,9 +54,19 @@ class SamplerBinding:
     lod_bias: object = field(default=None, compare=False)  # the sampler's MipMapLodBias / MipLODBias state
 
 
+@dataclass(frozen=True)
+class GeometryLayout:
+    """A geometry shader's primitives: GLSL's `layout(...) in;` and `layout(...) out;`."""
+
+    input: str                # points, lines, triangles, lines_adjacency, triangles_adjacency
+    output: str               # points, line_strip, triangle_strip
+    max_vertices: int
+    invocations: int | None   # [instance(n)]
+
+
 @dataclass
 class StageProgram:
-    stage: str                                   # vs | ps
+    stage: str                                   # vs | gs | ps
     profile: str
     entry: ir.Function                           # specialised: uniform parameters bound
     functions: list[ir.Function]                 # callees before callers, entry last
@@ -68,3 +79,7 @@ class StageProgram:
     inputs_by_param: dict = field(default_factory=dict)   # param uid -> [Access]
     outputs_by_param: dict = field(default_factory=dict)  # param uid or "return" -> [Access]
     pass_uniforms: list[ir.Variable] = field(default_factory=list)  # every stage's, for one block
+    # the stage that hands positions to the rasteriser (the vertex shader, or the geometry shader
+    # after it) converts them from Direct3D's clip space, once
+    converts_clip_space: bool = False
+    geometry: GeometryLayout | None = None       # for gs
