@@ -235,8 +235,8 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
             if pass_name is not None and p.name != pass_name:
                 continue
             refused = refused_stages(t, p, dialect)
-            for message, span in refused:
-                checked.diags.error("unsupported", message, span)
+            for message, span, note in refused:
+                checked.diags.error("unsupported", message, span, note)
             if refused:
                 refused_any = True
                 continue

@@ -161,8 +161,14 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
             for a in accs:
                 outputs.append({"semantic": a.semantic, "glsl": a.var.name if a.var else a.builtin,
                                 "location": a.var.location if a.var else None})
-    return {"stages": {STAGE_NAMES[s]: {"file": files.get(s), "entry": p.entry.decl.name, "profile": p.profile}
-                       for s, p in programs.items()},
+    stages = {}
+    for s, prog in programs.items():
+        stages[STAGE_NAMES[s]] = {"file": files.get(s), "entry": prog.entry.decl.name, "profile": prog.profile}
+        g = prog.geometry
+        if g is not None:  # the primitive a draw must feed the geometry shader, and what it makes
+            stages[STAGE_NAMES[s]].update({"input": g.input, "output": g.output, "max_vertices": g.max_vertices,
+                                           "invocations": g.invocations or 1})
+    return {"stages": stages,
             "vertex_inputs": inputs, "outputs": outputs,
             "uniforms": list(uniforms.values()), "samplers": list(samplers.values())}
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from ..diagnostics import Note
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
 from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
@@ -107,18 +108,20 @@ _NO_GL_STAGE = {"hs": "hull shaders (tessellation)", "ds": "domain shaders (tess
                 "cs": "compute shaders"}
 
 
-def refused_stages(technique: Technique, p: Pass, dialect) -> list[tuple[str, object]]:
-    """(message, span) for each shader of the pass that the target cannot run: fxc lowers vertex,
-    geometry and pixel shaders, and a dialect without geometry shaders (es300) refuses those."""
+def refused_stages(technique: Technique, p: Pass, dialect) -> list[tuple]:
+    """(message, span, note) for each shader of the pass that the target cannot run: fxc lowers
+    vertex, geometry and pixel shaders, and a dialect without geometry shaders (es300) refuses those.
+    The span is the shader's `compile` (in the pass, or a shader variable's initialiser)."""
     where = f"pass '{p.name}' of technique '{technique.name}'"
+    note = Note(f"in {where}", p.span)
     out = []
     for b in p.shaders:
         if b.stage in _NO_GL_STAGE:
             out.append((f"{_NO_GL_STAGE[b.stage]} are not supported by fxc's GL targets ({b.profile} '{b.entry}' "
-                        f"in {where})", b.span))
+                        f"in {where})", b.span, note))
         elif b.stage == "gs" and not dialect.geometry_shaders:
             out.append((f"{dialect.name} has no geometry shaders ({b.profile} '{b.entry}' in {where}); compile "
-                        "for glsl330, glsl450 or spirv", b.span))
+                        "for glsl330, glsl450 or spirv", b.span, note))
     return out
 
 

@@ -90,8 +90,9 @@ class _Compiled:
         try:
             for cp in result.passes:
                 try:
-                    self.programs[(cp.technique, cp.name)] = self.ctx.program(vertex_shader=cp.sources["vs"],
-                                                                              fragment_shader=cp.sources["ps"])
+                    self.programs[(cp.technique, cp.name)] = self.ctx.program(
+                        vertex_shader=cp.sources["vs"], geometry_shader=cp.sources.get("gs"),
+                        fragment_shader=cp.sources["ps"])
                 except Exception as e:  # moderngl raises the driver's log as a plain Exception
                     raise RenderError(f"{path}: technique '{cp.technique}', pass '{cp.name}': the GL driver "
                                       f"rejects the program:\n{e}") from None
@@ -569,6 +570,13 @@ class EffectRunner:
     def _draw_mesh(self, compiled: _Compiled, prog, mesh: meshes.Mesh, info: dict) -> None:
         import moderngl
 
+        # a geometry shader reads triangles (a mesh's, or the quad's strip) or points: each vertex once
+        primitive = info["stages"].get("geometry", {}).get("input", "triangles")
+        if primitive not in ("triangles", "points"):
+            self.warn(f"the geometry shader of a pass reads {primitive}; the runtime draws triangles or points: "
+                      "nothing drawn")
+            return
+        points = primitive == "points"
         key = (id(prog), mesh.name)
         vao = compiled.vaos.get(key)
         if vao is None:
@@ -583,11 +591,15 @@ class EffectRunner:
                     continue
                 buf = self.ctx.buffer(np.ascontiguousarray(data, "f4").tobytes())
                 content.append((buf, f"{data.shape[1]}f", name))
-            index = self.ctx.buffer(mesh.indices.astype("u4").tobytes()) if mesh.indices is not None else None
+            index = self.ctx.buffer(mesh.indices.astype("u4").tobytes()) \
+                if mesh.indices is not None and not points else None
             vao = self.ctx.vertex_array(prog, content, index_buffer=index, index_element_size=4)
             vao.extra = [b for b, _, _ in content] + ([index] if index is not None else [])
             compiled.vaos[key] = vao
-        vao.render(moderngl.TRIANGLE_STRIP if mesh.primitive == "triangle_strip" else moderngl.TRIANGLES)
+        if points:
+            vao.render(moderngl.POINTS)
+        else:
+            vao.render(moderngl.TRIANGLE_STRIP if mesh.primitive == "triangle_strip" else moderngl.TRIANGLES)
 
 
 _BIAS_PROBE_UNITS = 4096.0

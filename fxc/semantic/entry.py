@@ -30,8 +30,11 @@ class Varying:
     span: Span | None
 
 
-_PRIMITIVES = {"point", "line", "triangle", "lineadj", "triangleadj"}   # geometry shader inputs
+_PRIMITIVES = {"point": 1, "line": 2, "triangle": 3, "lineadj": 4, "triangleadj": 6}  # GS inputs: vertices
 _OUTPUT_STREAMS = {"PointStream", "LineStream", "TriangleStream"}
+_GS_SYSTEM_INPUTS = {"SV_PRIMITIVEID", "SV_GSINSTANCEID"}
+_GS_UNSUPPORTED_OUTPUTS = {"SV_RENDERTARGETARRAYINDEX": "layered render targets",
+                           "SV_VIEWPORTARRAYINDEX": "several viewports"}
 
 
 def _what(name: str) -> str:
@@ -109,26 +112,35 @@ class EntryChecker:
             if not any(semantics.writes_position(v.semantic) for v in outs):
                 self.error("no-position", f"vertex shader '{decl.name}' does not write a position: give an output "
                            "the POSITION (or SV_Position) semantic", decl.span, Note(f"used by {where}"))
+        if "vs" in sigs and "gs" in sigs:
+            self.unmatched(sigs["vs"], sigs["gs"], "vs", "geometry shader", where)
         producer = "gs" if "gs" in sigs else "vs"  # the stage whose outputs the pixel shader reads
         if producer in sigs and "ps" in sigs:
-            _, vs_outs, vs_decl, _ = sigs[producer]
-            ps_ins, _, ps_decl, ps_sm = sigs["ps"]
-            written = {semantics.canonical(v.semantic) for v in vs_outs}
-            for v in ps_ins:
-                d = semantics.lookup(v.semantic)
-                if d is not None and (d.system or semantics.split(v.semantic)[0] == "POSITION"):
-                    continue
-                if semantics.canonical(v.semantic) not in written:
-                    self.error("unmatched-varying", f"pixel shader input '{v.name}' ({v.semantic}) is not written by "
-                               f"{STAGE_NAMES[producer]} shader '{vs_decl.name}'", v.span,
-                               Note(f"'{vs_decl.name}' writes: {', '.join(sorted(written)) or 'nothing'}", vs_decl.span),
-                               Note(f"in {where}"))
+            self.unmatched(sigs[producer], sigs["ps"], producer, "pixel shader", where)
+
+    def unmatched(self, producer_sig, consumer_sig, producer: str, consumer: str, where: str) -> None:
+        """The consumer's inputs that are neither system values nor written by the producer."""
+        _, vs_outs, vs_decl, _ = producer_sig
+        ps_ins, _, ps_decl, ps_sm = consumer_sig
+        written = {semantics.canonical(v.semantic) for v in vs_outs}
+        for v in ps_ins:
+            d = semantics.lookup(v.semantic)
+            base = semantics.split(v.semantic)[0]
+            if d is not None and (d.system or base == "POSITION") or base in _GS_SYSTEM_INPUTS:
+                continue
+            if semantics.canonical(v.semantic) not in written:
+                self.error("unmatched-varying", f"{consumer} input '{v.name}' ({v.semantic}) is not written by "
+                           f"{STAGE_NAMES[producer]} shader '{vs_decl.name}'", v.span,
+                           Note(f"'{vs_decl.name}' writes: {', '.join(sorted(written)) or 'nothing'}", vs_decl.span),
+                           Note(f"in {where}"))
 
     # ------------------------------------------------------------------ signatures
 
     def signature(self, decl: ir.FunctionDecl, stage: str, sm: float) -> tuple[list[Varying], list[Varying]]:
         ins: list[Varying] = []
         outs: list[Varying] = []
+        if stage == "gs":
+            self.geometry_signature(decl)
         for p in decl.params:
             if "uniform" in p.modifiers:
                 continue
@@ -143,7 +155,7 @@ class EntryChecker:
                 found = self.flatten(t.element, None, p.name, p.span, decl)
                 (outs if t.kind in _OUTPUT_STREAMS else ins).extend(found)
                 continue
-            if isinstance(t, T.Array) and _PRIMITIVES & set(p.modifiers):
+            if isinstance(t, T.Array) and _PRIMITIVES.keys() & set(p.modifiers):
                 t = t.element  # `triangle V v[3]`: the array holds the primitive's vertices
             found = self.flatten(t, p.semantic, p.name, p.span, decl)
             if p.direction in ("in", "inout"):
@@ -157,6 +169,59 @@ class EntryChecker:
         for v in outs:
             self.allowed(v, f"{stage}_out", sm, decl, stage)
         return ins, outs
+
+    def geometry_signature(self, decl: ir.FunctionDecl) -> None:
+        """What a geometry shader needs (Direct3D's rules): [maxvertexcount(N)], one input
+        primitive (`triangle V v[3]`: an array of the primitive's vertex count), one `inout`
+        output stream, and besides them only the system values SV_PrimitiveID and SV_GSInstanceID."""
+        code = "bad-geometry-shader"
+        attrs = {name.lower(): values for name, values in decl.attributes}
+        count = attrs.get("maxvertexcount")
+        if count is None:
+            self.error(code, f"geometry shader '{decl.name}' needs [maxvertexcount(N)]: how many vertices one "
+                       "invocation emits at most", decl.span)
+        elif len(count) != 1 or not isinstance(count[0], int) or count[0] < 1:
+            self.error(code, f"[maxvertexcount] of '{decl.name}' takes one positive integer constant", decl.span)
+        instances = attrs.get("instance")
+        if instances is not None and (len(instances) != 1 or not isinstance(instances[0], int)
+                                      or not 1 <= instances[0] <= 32):
+            self.error(code, f"[instance] of '{decl.name}' takes one integer constant from 1 to 32", decl.span)
+        if decl.return_type != T.VOID:
+            self.error(code, f"geometry shader '{decl.name}' returns '{decl.return_type}'; it returns void and "
+                       "writes its vertices with Append", decl.span)
+        primitives = [p for p in decl.params if _PRIMITIVES.keys() & set(p.modifiers)]
+        streams = [p for p in decl.params if isinstance(p.type, T.Object) and p.type.kind in _OUTPUT_STREAMS]
+        for p in primitives:
+            kind = next(m for m in p.modifiers if m in _PRIMITIVES)
+            n = _PRIMITIVES[kind]
+            if not isinstance(p.type, T.Array) or p.type.size != n:
+                self.error(code, f"a {kind} input is an array of {n} {'vertices' if n > 1 else 'vertex'}: declare "
+                           f"'{kind} {p.type.element if isinstance(p.type, T.Array) else p.type} {p.name}[{n}]'",
+                           p.span)
+        if len(primitives) != 1:
+            self.error(code, f"geometry shader '{decl.name}' needs one input primitive parameter (point, line, "
+                       f"triangle, lineadj or triangleadj) and has {len(primitives)}", decl.span)
+        if len(streams) != 1:
+            self.error(code, f"geometry shader '{decl.name}' needs one output stream parameter (inout PointStream, "
+                       f"LineStream or TriangleStream) and has {len(streams)}"
+                       + ("; several streams are stream output, which fxc does not support" if streams else ""),
+                       decl.span)
+        for p in streams:
+            if p.direction != "inout":
+                self.error(code, f"output stream '{p.name}' must be declared 'inout'", p.span)
+            for v in self.flatten(p.type.element, None, p.name, p.span, decl):
+                what = _GS_UNSUPPORTED_OUTPUTS.get(semantics.split(v.semantic)[0])
+                if what is not None:
+                    self.error("unsupported", f"'{v.semantic}' ({_what(v.name)}) selects {what}, which fxc's "
+                               "runtime and GL targets do not support", v.span)
+        for p in decl.params:
+            if p in primitives or p in streams or "uniform" in p.modifiers:
+                continue
+            for v in self.flatten(p.type, p.semantic, p.name, p.span, decl):
+                if semantics.split(v.semantic)[0] not in _GS_SYSTEM_INPUTS:
+                    self.error(code, f"geometry shader input {_what(v.name)} ({v.semantic}) is not part of the "
+                               "primitive: besides it a geometry shader reads only SV_PrimitiveID and "
+                               "SV_GSInstanceID", v.span)
 
     def flatten(self, t: T.Type, semantic: str | None, name: str, span, decl) -> list[Varying]:
         if isinstance(t, T.Struct):

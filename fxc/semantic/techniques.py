@@ -274,7 +274,7 @@ class EffectBuilder:
         elif "vs" not in shaders and "cs" not in shaders:
             self.error("unsupported", f"{where} has no vertex shader: fixed-function vertex processing is not "
                        "supported; set VertexShader = compile vs_3_0 ...", p.span)
-        elif "ps" not in shaders and (t.keyword == "technique" or "ps" not in nulls):
+        elif "ps" not in shaders and "cs" not in shaders and (t.keyword == "technique" or "ps" not in nulls):
             self.error("unsupported", f"{where} has no pixel shader: fixed-function pixel processing is not "
                        "supported; set PixelShader = compile ps_3_0 ...", p.span)
         self.entries.check_pass(list(shaders.values()), where)
