@@ -15,12 +15,15 @@ from fxc.pipeline import compile_file
 HERE = Path(__file__).resolve().parent / "golden"
 INPUTS = sorted((HERE / "inputs").glob("*.fx"))
 DIALECTS = ("glsl330", "es300", "glsl450")
-EXT = {"vs": "vert", "ps": "frag"}
+EXT = {"vs": "vert", "gs": "geom", "ps": "frag"}
+NO_ES300 = {"geometry_shaders"}  # es300 has no geometry shaders: the error is tested elsewhere
 
 
 @pytest.mark.parametrize("dialect", DIALECTS)
 @pytest.mark.parametrize("path", INPUTS, ids=[p.stem for p in INPUTS])
 def test_golden(path, dialect, request):
+    if dialect == "es300" and path.stem in NO_ES300:
+        pytest.skip("es300 has no geometry shaders")
     r = compile_file(str(path), dialect)
     assert r.ok, render_all(r.diags)
     update = request.config.getoption("--update-goldens")
@@ -36,4 +39,4 @@ def test_golden(path, dialect, request):
             assert ok, log
         if dialect == "glsl330":
             from gpu import link
-            link(cp.sources["vs"], cp.sources["ps"]).release()
+            link(cp.sources["vs"], cp.sources["ps"], cp.sources.get("gs")).release()

@@ -26,7 +26,8 @@ class Dialect:
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
     geometry_shaders: bool = True   # es300 has none
-    gs_invocations: str | None = None  # [instance(n)]: `invocations = n` (GLSL 4.00)
+    gs_invocations: str | None = None  # [instance(n)]: `invocations = n` (GLSL 4.00; glslang refuses
+                                       # GL_ARB_gpu_shader5's in 3.30)
     clip_z_zero_to_one: bool = False  # clip-space z in [0, w] as in Direct3D (Vulkan): no z remap
     vertex_id: str = "gl_VertexID"  # Vulkan GLSL names the vertex and instance index differently
     instance_id: str = "gl_InstanceID"
@@ -35,7 +36,7 @@ class Dialect:
 DIALECTS = {
     "glsl330": Dialect("glsl330", "#version 330 core",
                        packing="GL_ARB_shading_language_packing", texture_gather="GL_ARB_texture_gather",
-                       gs_invocations="GL_ARB_gpu_shader5"),
+                       gs_invocations=""),
     "es300": Dialect("es300", "#version 300 es", es=True, texture_gather="", sampler_lod_bias=False,
                      texture_1d=False, geometry_shaders=False, gs_invocations=""),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, bit_builtins=True, scalar_swizzle=True, uniform_block=True,
