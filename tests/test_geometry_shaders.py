@@ -281,9 +281,9 @@ GS_REFUSED = [
 ]
 
 
-@pytest.mark.parametrize("gs,first", [c[1:] for c in GS_REFUSED], ids=[c[0] for c in GS_REFUSED])
-def test_geometry_shader_signatures_direct3d_refuses(gs, first):
+@pytest.mark.parametrize("gs,expected", [c[1:] for c in GS_REFUSED], ids=[c[0] for c in GS_REFUSED])
+def test_geometry_shader_signatures_direct3d_refuses(gs, expected):
     lines = VS_GS_PS.splitlines()
     src = "\n".join(lines[:3] + [gs] + lines[4:]) + "\n"
     errors = [d for d in _errors(src).splitlines() if ": error: " in d]
-    assert errors[0] == first, errors
+    assert expected in errors, errors

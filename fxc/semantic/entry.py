@@ -139,8 +139,6 @@ class EntryChecker:
     def signature(self, decl: ir.FunctionDecl, stage: str, sm: float) -> tuple[list[Varying], list[Varying]]:
         ins: list[Varying] = []
         outs: list[Varying] = []
-        if stage == "gs":
-            self.geometry_signature(decl)
         for p in decl.params:
             if "uniform" in p.modifiers:
                 continue
@@ -164,6 +162,8 @@ class EntryChecker:
                 outs += found
         if decl.return_type != T.VOID:
             outs += self.flatten(decl.return_type, decl.return_semantic, "the return value", decl.span, decl)
+        if stage == "gs":
+            self.geometry_signature(decl)
         for v in ins:
             self.allowed(v, f"{stage}_in", sm, decl, stage)
         for v in outs:
