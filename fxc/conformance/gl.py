@@ -231,6 +231,7 @@ class GlslProgram:
     fragment: str
     attributes: list[tuple[str, str]]             # (GLSL attribute, semantic)
     uniforms: list[tuple[str, np.ndarray]]        # (GLSL uniform, value: HLSL rows for matrices)
+    geometry: str | None = None                   # the pass's geometry shader
 
 
 @dataclass
@@ -241,6 +242,7 @@ class SpirvProgram:
     blocks: list[tuple[int, bytes]]               # (uniform buffer binding, std140 bytes)
     entries: tuple[bytes, bytes] = (b"main", b"main")
     zero_to_one: bool = False                     # glslang's clip space (z in [0, w])
+    geometry: bytes | None = None                 # the pass's geometry shader (entry main)
 
 
 class RenderError(Exception):
@@ -448,7 +450,8 @@ class Renderer:
         ctx = self.ctx
         with _current(ctx):
             try:
-                prog = ctx.program(vertex_shader=program.vertex, fragment_shader=program.fragment)
+                prog = ctx.program(vertex_shader=program.vertex, geometry_shader=program.geometry,
+                                   fragment_shader=program.fragment)
             except Exception as e:
                 raise RenderError(str(e)) from None
             for name, value in program.uniforms:
@@ -542,8 +545,11 @@ def _spirv_program(GL, program: SpirvProgram) -> int:
     prog = GL.glCreateProgram()
     shaders = []
     try:
-        for module, kind, entry in ((program.vertex, GL.GL_VERTEX_SHADER, program.entries[0]),
-                                    (program.fragment, GL.GL_FRAGMENT_SHADER, program.entries[1])):
+        stages = [(program.vertex, GL.GL_VERTEX_SHADER, program.entries[0]),
+                  (program.fragment, GL.GL_FRAGMENT_SHADER, program.entries[1])]
+        if program.geometry is not None:
+            stages.append((program.geometry, GL.GL_GEOMETRY_SHADER, b"main"))
+        for module, kind, entry in stages:
             sh = GL.glCreateShader(kind)
             shaders.append(sh)
             GL.glShaderBinary(1, [sh], SPIR_V_FORMAT, module, len(module))

@@ -220,6 +220,8 @@ def prepare(unit: A.TranslationUnit, effect, technique: str, pass_name: str, ref
     shaders = {s: p.shader(s) for s in ("vs", "ps")}
     if any(b is None for b in shaders.values()):
         raise NoOpinion("the pass lacks a vertex or pixel shader")
+    if p.shader("gs") is not None:
+        raise NoOpinion("the second opinion compiles vertex and pixel shaders; the pass has a geometry shader")
     if any(b.args for b in shaders.values()):
         raise NoOpinion("compile arguments have no plain-HLSL form")
     dx9 = all(b.profile[3:4] in ("1", "2", "3") for b in shaders.values())

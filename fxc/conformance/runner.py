@@ -348,7 +348,8 @@ class Runner:
                 rpass = _reflection_pass(reflection, case.technique, cp.name)
             program = GlslProgram(cp.sources["vs"], cp.sources["ps"],
                                   [(a["attribute"], a["semantic"]) for a in rpass["vertex_inputs"]],
-                                  [(u["glsl"], flat_value(u.get("default"))) for u in rpass["uniforms"]])
+                                  [(u["glsl"], flat_value(u.get("default"))) for u in rpass["uniforms"]],
+                                  cp.sources.get("gs"))
             return self.worker.call("glsl", self.api, program, draw)
         from . import spirv_module as SM
 
@@ -356,7 +357,7 @@ class Runner:
             modules = dict(modules.result() if modules is not None else self._glsl450_modules(cp))
         else:
             modules = dict(cp.spirv)
-        if set(modules) != {"vs", "ps"}:
+        if set(modules) - {"gs"} != {"vs", "ps"}:
             raise RenderError("the pass lacks a vertex or a pixel shader module")
         # Vulkan's framebuffer conventions on GL: gl_FragCoord counts from memory row 0, which is
         # Vulkan's top row (clip control ZERO_TO_ONE below gives Vulkan's depth mapping)
@@ -373,7 +374,8 @@ class Runner:
         from .gl import std140_block
 
         blocks = [(0, std140_block(std140_members(uniforms)))] if uniforms else []
-        program = SpirvProgram(modules["vs"], modules["ps"], attributes, blocks, zero_to_one=True)
+        program = SpirvProgram(modules["vs"], modules["ps"], attributes, blocks, zero_to_one=True,
+                               geometry=modules.get("gs"))
         return self.worker.call("spirv", "gl", program, draw)
 
     def _second_opinion(self, res: Result, future, draw: Draw) -> None:

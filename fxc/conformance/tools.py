@@ -11,6 +11,8 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+from ..backend.spirv import STAGE_EXT
+
 
 @functools.cache
 def command(name: str) -> tuple[str, dict | None]:
@@ -42,7 +44,7 @@ def run(name: str, args: list[str], cwd: str | None = None) -> subprocess.Comple
 def compile_glsl(source: str, stage: str, target_env: str = "vulkan1.0") -> tuple[bytes | None, str]:
     """SPIR-V of a GLSL shader (as fxc.backend.spirv.compile_glsl, faster)."""
     with tempfile.TemporaryDirectory() as tmp:
-        src = Path(tmp) / f"shader.{ {'vs': 'vert', 'ps': 'frag'}[stage] }"
+        src = Path(tmp) / f"shader.{STAGE_EXT[stage]}"
         out = Path(tmp) / "shader.spv"
         src.write_text(source)
         env_flag = ["--target-env", target_env] if target_env.startswith("vulkan") else ["-G"]
@@ -55,7 +57,7 @@ def compile_glsl(source: str, stage: str, target_env: str = "vulkan1.0") -> tupl
 def check_glsl(source: str, stage: str) -> tuple[bool, str]:
     """glslangValidator's verdict on a GLSL shader of any dialect (as fxc.backend.spirv.check_glsl)."""
     with tempfile.TemporaryDirectory() as tmp:
-        src = Path(tmp) / f"shader.{ {'vs': 'vert', 'ps': 'frag'}[stage] }"
+        src = Path(tmp) / f"shader.{STAGE_EXT[stage]}"
         src.write_text(source)
         flags = ["-V"] if source.startswith("#version 450") else []
         r = run("glslangValidator", [*flags, str(src)], cwd=tmp)
