@@ -135,8 +135,8 @@ def _compile_plain(args, options) -> int:
         sys.stderr.write("fxc: error: plain-shader mode needs both -E ENTRY and -T PROFILE\n")
         return EXIT_USAGE
     stage = args.profile[:2].lower()
-    if stage not in ("vs", "ps"):
-        sys.stderr.write(f"fxc: error: '{args.profile}' is not a vertex or pixel shader profile\n")
+    if stage not in ("vs", "gs", "ps"):
+        sys.stderr.write(f"fxc: error: '{args.profile}' is not a vertex, geometry or pixel shader profile\n")
         return EXIT_USAGE
     try:
         with open(args.file, "rb") as fh:
@@ -145,7 +145,7 @@ def _compile_plain(args, options) -> int:
     except OSError as e:
         sys.stderr.write(f"fxc: error: cannot read '{args.file}': {e.strerror or e}\n")
         return EXIT_USAGE
-    state = "VertexShader" if stage == "vs" else "PixelShader"
+    state = {"vs": "VertexShader", "gs": "GeometryShader", "ps": "PixelShader"}[stage]
     wrapper = f"\ntechnique fxc_plain {{ pass main {{ {state} = compile {args.profile} {args.entry}(); }} }}\n"
     from .pipeline import Options, compile_source
     inc = list(options.include_dirs) + [os.path.dirname(os.path.abspath(args.file))]
@@ -164,7 +164,9 @@ def _compile_plain(args, options) -> int:
 
         stem = safe_file_name(os.path.splitext(os.path.basename(args.file))[0])
         os.makedirs(args.output, exist_ok=True)
-        with open(os.path.join(args.output, f"{stem}.{'vert' if stage == 'vs' else 'frag'}"), "w") as fh:
+        from .backend.spirv import STAGE_EXT
+
+        with open(os.path.join(args.output, f"{stem}.{STAGE_EXT[stage]}"), "w") as fh:
             fh.write(src)
     return EXIT_OK
 

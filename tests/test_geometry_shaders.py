@@ -287,3 +287,13 @@ def test_geometry_shader_signatures_direct3d_refuses(gs, expected):
     src = "\n".join(lines[:3] + [gs] + lines[4:]) + "\n"
     errors = [d for d in _errors(src).splitlines() if ": error: " in d]
     assert expected in errors, errors
+
+
+def test_plain_shader_mode_compiles_a_geometry_shader(tmp_path):
+    path = tmp_path / "gs.hlsl"
+    path.write_text("struct V { float4 pos : SV_Position; float2 uv : TEXCOORD0; };\n"
+                    "[maxvertexcount(3)] void main(point V i[1], inout PointStream<V> s) { s.Append(i[0]); }\n")
+    assert main(["compile", str(path), "-E", "main", "-T", "gs_4_0", "-t", "glsl450", "-o", str(tmp_path)]) == 0
+    src = (tmp_path / "gs.geom").read_text()
+    assert "layout(points) in;" in src and "layout(points, max_vertices = 1) out;" in src
+    assert spirv.check_glsl(src, "gs")[0]
