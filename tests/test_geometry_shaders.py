@@ -295,5 +295,5 @@ def test_plain_shader_mode_compiles_a_geometry_shader(tmp_path):
                     "[maxvertexcount(3)] void main(point V i[1], inout PointStream<V> s) { s.Append(i[0]); }\n")
     assert main(["compile", str(path), "-E", "main", "-T", "gs_4_0", "-t", "glsl450", "-o", str(tmp_path)]) == 0
     src = (tmp_path / "gs.geom").read_text()
-    assert "layout(points) in;" in src and "layout(points, max_vertices = 1) out;" in src
+    assert "layout(points) in;" in src and "layout(points, max_vertices = 3) out;" in src
     assert spirv.check_glsl(src, "gs")[0]
