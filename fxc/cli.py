@@ -321,11 +321,16 @@ def _info(doc: dict) -> dict:
             textures.append(entry)
         elif not p["type"].startswith(("sampler", "Sampler", "BlendState", "DepthStencilState", "RasterizerState")):
             params.append(entry)
+    def shaders(q):
+        entries = {stage: q["stages"].get(stage, {}).get("entry") for stage in ("vertex", "geometry", "pixel")}
+        if entries["geometry"] is None:
+            del entries["geometry"]  # most passes have none
+        return entries
+
     techniques = [{"name": t["name"], "script": t["annotations"].get("Script", {}).get("value"),
                    "passes": [{"name": q["name"], "script": (q["annotations"].get("Script") or {}).get("value"),
-                               "vertex": q["stages"].get("vertex", {}).get("entry"),
-                               "pixel": q["stages"].get("pixel", {}).get("entry"),
-                               "states": {s["name"]: s["text"] for s in q["states"]}} for q in t["passes"]]}
+                               **shaders(q), "states": {s["name"]: s["text"] for s in q["states"]}}
+                              for q in t["passes"]]}
                   for t in doc["techniques"]]
     return {"effect": doc["effect"], "techniques": techniques, "parameters": params, "textures": textures}
 
@@ -338,7 +343,8 @@ def _info_text(info: dict) -> str:
         out.append(f"  {t['name']}" + (f"    Script: {t['script']}" if t["script"] else ""))
         for q in t["passes"]:
             states = ", ".join(f"{k}={v}" for k, v in q["states"].items())
-            out.append(f"    pass {q['name']}: {q['vertex']} / {q['pixel']}" + (f"  [{states}]" if states else ""))
+            stages = " / ".join(str(q[k]) for k in ("vertex", "geometry", "pixel") if k in q)
+            out.append(f"    pass {q['name']}: {stages}" + (f"  [{states}]" if states else ""))
             if q["script"]:
                 out.append(f"      Script: {q['script']}")
     out += ["", "parameters:"]

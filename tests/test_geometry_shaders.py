@@ -297,3 +297,8 @@ def test_plain_shader_mode_compiles_a_geometry_shader(tmp_path):
     src = (tmp_path / "gs.geom").read_text()
     assert "layout(points) in;" in src and "layout(points, max_vertices = 3) out;" in src
     assert spirv.check_glsl(src, "gs")[0]
+
+
+def test_info_names_the_geometry_shader(tmp_path, capsys):
+    assert main(["info", _write(tmp_path, VS_GS_PS)]) == 0
+    assert "    pass P: VS / GS / PS\n" in capsys.readouterr().out
