@@ -88,6 +88,32 @@ technique10 Through { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); Set
 """
 
 
+# A geometry shader with its own uniform and texture: each triangle is moved by Shift and coloured
+# by the texel at its centroid's uv (a 2x2 texture: red, green / blue, white).
+GS_RESOURCES = """
+Texture2D Tex < string ResourceName = "q.png"; >;
+SamplerState Point { Filter = MIN_MAG_MIP_POINT; AddressU = Clamp; AddressV = Clamp; };
+float Shift = 0;
+struct V { float4 pos : SV_Position; float2 uv : TEXCOORD0; };
+struct G { float4 pos : SV_Position; float4 c : COLOR0; };
+V VS(float4 p : POSITION, float2 uv : TEXCOORD0) { V o; o.pos = float4(p.xy * 0.5, 0.5, 1); o.uv = uv; return o; }
+[maxvertexcount(3)]
+void GS(triangle V i[3], inout TriangleStream<G> s)
+{
+    float4 c = Tex.SampleLevel(Point, (i[0].uv + i[1].uv + i[2].uv) / 3, 0);
+    for (int k = 0; k < 3; k++) {
+        G g;
+        g.pos = i[k].pos + float4(Shift, 0, 0, 0);
+        g.c = c;
+        s.Append(g);
+    }
+}
+float4 PS(G g) : SV_Target { return g.c; }
+technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetGeometryShader(CompileShader(gs_4_0, GS()));
+                         SetPixelShader(CompileShader(ps_4_0, PS())); } }
+"""
+
+
 def _write(tmp_path, source: str, name: str = "gs.fx") -> str:
     path = tmp_path / name
     path.write_text(source)
@@ -122,6 +148,27 @@ def test_a_geometry_shader_makes_each_point_of_an_indexed_mesh_a_square_once(tmp
         assert np.allclose(img[y, x, :3], want, atol=1), (point, img[y, x])
     assert np.array_equal(img[32, 32, :3], CLEAR)  # between the squares
     assert np.array_equal(img[2, 2, :3], CLEAR)
+
+
+def test_a_geometry_shader_reads_its_uniforms_and_textures(tmp_path):
+    from PIL import Image
+
+    quadrants = np.array([[[255, 0, 0, 255], [0, 255, 0, 255]],
+                          [[0, 0, 255, 255], [255, 255, 255, 255]]], "u1")  # row 0 is the top
+    Image.fromarray(quadrants, "RGBA").save(tmp_path / "q.png")
+    path = _write(tmp_path, GS_RESOURCES)
+    runner = EffectRunner(path, size=(64, 64), mesh="quad")
+    try:
+        frame = runner.render(params={"Shift": 0.5})
+    finally:
+        runner.release()
+    assert not frame.warnings, frame.warnings
+    img = frame.image.astype(int)
+    # the quad, halved, spans pixels 16..47; moved right by a quarter of the target: 32..63.
+    # triangle 0 (upper-left, centroid uv (1/3, 1/3): red), triangle 1 (centroid (2/3, 2/3): white)
+    assert np.array_equal(img[20, 36, :3], [255, 0, 0]), img[20, 36]
+    assert np.array_equal(img[44, 60, :3], [255, 255, 255]), img[44, 60]
+    assert np.array_equal(img[32, 20, :3], CLEAR)  # where it was before the shift
 
 
 def test_a_pass_through_geometry_shader_renders_what_the_vertex_shader_alone_does(tmp_path):
@@ -272,6 +319,11 @@ GS_REFUSED = [
      "s.Append(l); }",
      "t.fx:5:46: error: 'SV_ViewportArrayIndex' ('s.vp') selects several viewports, which fxc's runtime and GL "
      "targets do not support [unsupported]"),
+    ("no_position",
+     "struct U { float2 uv : TEXCOORD0; };\n"
+     "[maxvertexcount(3)] void GS(triangle V i[3], inout TriangleStream<U> s) { U u; u.uv = i[0].uv; s.Append(u); }",
+     "t.fx:5:46: error: the vertices of output stream 's' have no position: give a member of 'U' the SV_Position "
+     "semantic [no-position]"),
     ("unwritten_input",
      "struct W { float4 pos : SV_Position; float3 n : NORMAL0; };\n"
      "[maxvertexcount(3)] void GS(triangle W i[3], inout TriangleStream<V> s) { V v; v.pos = i[0].pos; "

@@ -209,7 +209,11 @@ class EntryChecker:
         for p in streams:
             if p.direction != "inout":
                 self.error(code, f"output stream '{p.name}' must be declared 'inout'", p.span)
-            for v in self.flatten(p.type.element, None, p.name, p.span, decl):
+            vertex = self.flatten(p.type.element, None, p.name, p.span, decl)
+            if vertex and not any(semantics.writes_position(v.semantic) for v in vertex):
+                self.error("no-position", f"the vertices of output stream '{p.name}' have no position: give a "
+                           f"member of '{p.type.element}' the SV_Position semantic", p.span)
+            for v in vertex:
                 what = _GS_UNSUPPORTED_OUTPUTS.get(semantics.split(v.semantic)[0])
                 if what is not None:
                     self.error("unsupported", f"'{v.semantic}' ({_what(v.name)}) selects {what}, which fxc's "
