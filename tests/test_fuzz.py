@@ -366,7 +366,8 @@ def test_mutant_float1_member_passed_as_a_float2():
 
 def test_campaign_pixel_input_written_by_a_geometry_shader():
     """Found by a campaign (mut/2027/1088): a pixel input that only the geometry shader writes
-    had no location, which Vulkan GLSL (glsl450) requires."""
+    had no location, which Vulkan GLSL (glsl450) requires.  (The geometry shader is lowered now:
+    the pixel shader reads its output, at the location it writes; es300 has no geometry shaders.)"""
     text = ("struct V { float4 p : SV_Position; };\n"
             "struct G { float4 p : SV_Position; float2 uv : TEXCOORD0; };\n"
             "V VS(float4 p : POSITION) { V o; o.p = p; return o; }\n"
@@ -375,8 +376,12 @@ def test_campaign_pixel_input_written_by_a_geometry_shader():
             "float4 PS(G i) : SV_Target { return i.uv.xyxy; }\n"
             "technique10 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); "
             "SetGeometryShader(CompileShader(gs_4_0, GS())); SetPixelShader(CompileShader(ps_4_0, PS())); } }\n")
-    assert_all_pass([Input("mut/2027/1088", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS])
-    assert "layout(location = 0) in vec4 v_TEXCOORD0;" in compile_source(text, "t.fx", "glsl450").passes[0].sources["ps"]
+    assert_all_pass([Input("mut/2027/1088", text, GENERATED_NAME, t, expect_clean=True) for t in TARGETS
+                     if t != "es300"])
+    sources = compile_source(text, "t.fx", "glsl450").passes[0].sources
+    assert "layout(location = 0) out vec4 g_TEXCOORD0;" in sources["gs"]
+    assert "layout(location = 0) in vec4 g_TEXCOORD0;" in sources["ps"]
+    assert not compile_source(text, "t.fx", "es300").ok
 
 
 def test_campaign_out_argument_of_another_type():
