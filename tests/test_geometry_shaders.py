@@ -195,6 +195,16 @@ def test_the_clip_space_conversion_is_made_once_by_the_geometry_shader(target):
         assert ok, log
 
 
+def test_attributes_are_case_insensitive_and_compile_arguments_bind_gs_uniforms():
+    src = VS_GS_PS.replace("[maxvertexcount(3)] void GS(triangle V i[3],",
+                           "float Amount = 2;\n[MaxVertexCount(3)] void GS(triangle V i[3], uniform float scale,") \
+        .replace("s.Append(i[k]);", "{ V v = i[k]; v.uv *= scale; s.Append(v); }").replace("GS()", "GS(Amount * 0.5)")
+    r = compile_source(src, "t.fx", "glsl330")
+    assert r.ok, render_all(r.diags)
+    gs = r.passes[0].sources["gs"]
+    assert "layout(triangle_strip, max_vertices = 3) out;" in gs and "float scale = Amount * 0.5;" in gs
+
+
 def test_instance_needs_glsl_400_invocations(tmp_path):
     src = VS_GS_PS.replace("[maxvertexcount(3)] void GS(triangle V i[3],",
                            "[instance(2)] [maxvertexcount(3)] void GS(triangle V i[3], uint n : SV_GSInstanceID,") \

@@ -149,8 +149,8 @@ def geometry_interface(entry: ir.Function, vs_outputs: dict):
             accs = [Access(path, t, sem, builtin=_GS_SYSTEM_INPUTS[semantics.split(sem)[0]])
                     for path, t, sem, mods in parts]
         inputs[p.uid] = accs
-    attrs = dict(entry.decl.attributes)
-    count = attrs.get("maxvertexcount", (1,))[0]
+    attrs = {name.lower(): values for name, values in entry.decl.attributes}  # checked in entry.py
+    count = attrs["maxvertexcount"][0]
     instances = attrs.get("instance", (None,))[0]
     layout = GeometryLayout(layout_in, layout_out, int(count), int(instances) if instances is not None else None)
     return inputs, outputs, layout
