@@ -171,6 +171,19 @@ def test_a_geometry_shader_reads_its_uniforms_and_textures(tmp_path):
     assert np.array_equal(img[32, 20, :3], CLEAR)  # where it was before the shift
 
 
+def test_a_geometry_shader_of_lines_draws_nothing_with_a_warning(tmp_path):
+    src = VS_GS_PS.replace("triangle V i[3], inout TriangleStream<V> s", "line V i[2], inout LineStream<V> s") \
+        .replace("k < 3", "k < 2")
+    runner = EffectRunner(_write(tmp_path, src), size=(8, 8), mesh="quad")
+    try:
+        frame = runner.render()
+    finally:
+        runner.release()
+    assert frame.warnings == ["pass 'P': its geometry shader reads lines, and the runtime draws triangles or points: "
+                              "nothing drawn"]
+    assert (frame.image[..., :3] == CLEAR).all()
+
+
 def test_a_pass_through_geometry_shader_renders_what_the_vertex_shader_alone_does(tmp_path):
     path = _write(tmp_path, LIT)
     plain = _render(path, "Plain", mesh="sphere")

@@ -573,8 +573,8 @@ class EffectRunner:
         # a geometry shader reads triangles (a mesh's, or the quad's strip) or points: each vertex once
         primitive = info["stages"].get("geometry", {}).get("input", "triangles")
         if primitive not in ("triangles", "points"):
-            self.warn(f"the geometry shader of a pass reads {primitive}; the runtime draws triangles or points: "
-                      "nothing drawn")
+            self.warn(f"pass '{info['name']}': its geometry shader reads {primitive}, and the runtime draws "
+                      "triangles or points: nothing drawn")
             return
         points = primitive == "points"
         key = (id(prog), mesh.name)
