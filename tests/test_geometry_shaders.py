@@ -218,6 +218,16 @@ def test_attributes_are_case_insensitive_and_compile_arguments_bind_gs_uniforms(
     assert "layout(triangle_strip, max_vertices = 3) out;" in gs and "float scale = Amount * 0.5;" in gs
 
 
+def test_the_instance_id_without_instance_is_0_in_glsl330():
+    src = VS_GS_PS.replace("void GS(triangle V i[3],", "void GS(triangle V i[3], uint n : SV_GSInstanceID,") \
+        .replace("s.Append(i[k]);", "{ V v = i[k]; v.uv += n; s.Append(v); }")
+    r = compile_source(src, "t.fx", "glsl330")
+    assert r.ok, render_all(r.diags)
+    gs = r.passes[0].sources["gs"]
+    assert "fxc_n = uint(0);" in gs and "gl_InvocationID" not in gs
+    assert spirv.check_glsl(gs, "gs")[0]
+
+
 def test_instance_needs_glsl_400_invocations(tmp_path):
     src = VS_GS_PS.replace("[maxvertexcount(3)] void GS(triangle V i[3],",
                            "[instance(2)] [maxvertexcount(3)] void GS(triangle V i[3], uint n : SV_GSInstanceID,") \

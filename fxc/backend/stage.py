@@ -236,6 +236,8 @@ class StageWriter(Emitter):
                 return self.fit(f"gl_in[{a.vertex}].{a.builtin}", T.FLOAT if a.builtin == "gl_PointSize"
                                 else T.Vector(T.Kind.FLOAT, 4), t)
             return self.fit(f"{a.var.name}[{a.vertex}]", a.var.type, t)
+        if a.builtin == "gl_InvocationID" and self.p.geometry.invocations is None:
+            return self.fit("0", T.INT, t)  # one instance (no [instance]): SV_GSInstanceID is 0, in any GLSL
         if a.builtin in ("gl_VertexID", "gl_InstanceID", "gl_PrimitiveID", "gl_PrimitiveIDIn", "gl_InvocationID"):
             name = {"gl_VertexID": self.d.vertex_id, "gl_InstanceID": self.d.instance_id}.get(a.builtin, a.builtin)
             return self.fit(name, T.INT, t)
