@@ -228,6 +228,15 @@ def test_the_instance_id_without_instance_is_0_in_glsl330():
     assert spirv.check_glsl(gs, "gs")[0]
 
 
+def test_more_output_components_than_gl_guarantees_are_refused():
+    # a vertex is gl_Position and the uv as a vec4: 8 components; 1024 / 8 = 128 vertices
+    assert compile_source(VS_GS_PS.replace("maxvertexcount(3)", "maxvertexcount(128)"), "t.fx").ok
+    assert _errors(VS_GS_PS.replace("maxvertexcount(3)", "maxvertexcount(129)")).startswith(
+        "t.fx:4:1: error: [maxvertexcount(129)] of 'GS' with 8 output components a vertex (fxc writes each varying "
+        "as a vec4) exceeds the 1024 components GL guarantees a geometry shader; emit at most 128 vertices "
+        "[unsupported]")
+
+
 def test_instance_needs_glsl_400_invocations(tmp_path):
     src = VS_GS_PS.replace("[maxvertexcount(3)] void GS(triangle V i[3],",
                            "[instance(2)] [maxvertexcount(3)] void GS(triangle V i[3], uint n : SV_GSInstanceID,") \

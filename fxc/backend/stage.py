@@ -14,6 +14,7 @@ _ES_PRECISION = ["precision highp float;", "precision highp int;", "precision hi
                  "precision highp sampler3D;", "precision highp samplerCube;",
                  "precision highp sampler2DShadow;", "precision highp sampler2DArray;"]
 _ES_PRECISION_TYPES = {line.split()[2].rstrip(";") for line in _ES_PRECISION}
+_GS_OUTPUT_COMPONENTS = 1024  # GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS's minimum (and Direct3D's limit)
 
 
 class StageWriter(Emitter):
@@ -83,6 +84,13 @@ class StageWriter(Emitter):
             if self.d.gs_invocations:
                 self.extensions.add(self.d.gs_invocations)
             invocations = f", invocations = {g.invocations}"
+        per_vertex = sum(4 if a.var is not None or a.builtin == "gl_Position" else 1
+                         for accs in self.p.outputs_by_param.values() for a in accs)
+        if g.max_vertices * per_vertex > _GS_OUTPUT_COMPONENTS:
+            raise Unsupported(f"[maxvertexcount({g.max_vertices})] of '{self.p.entry.decl.name}' with {per_vertex} "
+                              f"output components a vertex (fxc writes each varying as a vec4) exceeds the "
+                              f"{_GS_OUTPUT_COMPONENTS} components GL guarantees a geometry shader; emit at most "
+                              f"{_GS_OUTPUT_COMPONENTS // per_vertex} vertices", self.p.entry.decl.span)
         return [f"layout({g.input}{invocations}) in;", f"layout({g.output}, max_vertices = {g.max_vertices}) out;", ""]
 
     def uniform_lines(self) -> list[str]:
