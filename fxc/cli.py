@@ -90,6 +90,7 @@ def cmd_compile(args) -> int:
     _emit(result.diags.items, args.diagnostics_format)
     if not result.ok:
         return EXIT_ERRORS
+    from .backend import STAGE_EXT
     from .paths import safe_file_name  # every name one file name: output stays under -o
 
     stem = safe_file_name(os.path.splitext(os.path.basename(args.file))[0])
@@ -98,7 +99,7 @@ def cmd_compile(args) -> int:
         names = {}
         base = f"{stem}.{safe_file_name(cp.technique)}.{safe_file_name(cp.name)}"
         for stage in cp.sources:
-            ext = {"vs": "vert", "ps": "frag"}[stage]
+            ext = STAGE_EXT[stage]
             if args.target == "spirv":
                 names[stage] = f"{base}.{ext}.spv"
                 outputs.append((names[stage], cp.spirv[stage]))
@@ -134,8 +135,8 @@ def _compile_plain(args, options) -> int:
         sys.stderr.write("fxc: error: plain-shader mode needs both -E ENTRY and -T PROFILE\n")
         return EXIT_USAGE
     stage = args.profile[:2].lower()
-    if stage not in ("vs", "ps"):
-        sys.stderr.write(f"fxc: error: '{args.profile}' is not a vertex or pixel shader profile\n")
+    if stage not in ("vs", "gs", "ps"):
+        sys.stderr.write(f"fxc: error: '{args.profile}' is not a vertex, geometry or pixel shader profile\n")
         return EXIT_USAGE
     try:
         with open(args.file, "rb") as fh:
@@ -144,7 +145,7 @@ def _compile_plain(args, options) -> int:
     except OSError as e:
         sys.stderr.write(f"fxc: error: cannot read '{args.file}': {e.strerror or e}\n")
         return EXIT_USAGE
-    state = "VertexShader" if stage == "vs" else "PixelShader"
+    state = {"vs": "VertexShader", "gs": "GeometryShader", "ps": "PixelShader"}[stage]
     wrapper = f"\ntechnique fxc_plain {{ pass main {{ {state} = compile {args.profile} {args.entry}(); }} }}\n"
     from .pipeline import Options, compile_source
     inc = list(options.include_dirs) + [os.path.dirname(os.path.abspath(args.file))]
@@ -163,7 +164,9 @@ def _compile_plain(args, options) -> int:
 
         stem = safe_file_name(os.path.splitext(os.path.basename(args.file))[0])
         os.makedirs(args.output, exist_ok=True)
-        with open(os.path.join(args.output, f"{stem}.{'vert' if stage == 'vs' else 'frag'}"), "w") as fh:
+        from .backend import STAGE_EXT
+
+        with open(os.path.join(args.output, f"{stem}.{STAGE_EXT[stage]}"), "w") as fh:
             fh.write(src)
     return EXIT_OK
 
@@ -320,11 +323,16 @@ def _info(doc: dict) -> dict:
             textures.append(entry)
         elif not p["type"].startswith(("sampler", "Sampler", "BlendState", "DepthStencilState", "RasterizerState")):
             params.append(entry)
+    def shaders(q):
+        entries = {stage: q["stages"].get(stage, {}).get("entry") for stage in ("vertex", "geometry", "pixel")}
+        if entries["geometry"] is None:
+            del entries["geometry"]  # most passes have none
+        return entries
+
     techniques = [{"name": t["name"], "script": t["annotations"].get("Script", {}).get("value"),
                    "passes": [{"name": q["name"], "script": (q["annotations"].get("Script") or {}).get("value"),
-                               "vertex": q["stages"].get("vertex", {}).get("entry"),
-                               "pixel": q["stages"].get("pixel", {}).get("entry"),
-                               "states": {s["name"]: s["text"] for s in q["states"]}} for q in t["passes"]]}
+                               **shaders(q), "states": {s["name"]: s["text"] for s in q["states"]}}
+                              for q in t["passes"]]}
                   for t in doc["techniques"]]
     return {"effect": doc["effect"], "techniques": techniques, "parameters": params, "textures": textures}
 
@@ -337,7 +345,8 @@ def _info_text(info: dict) -> str:
         out.append(f"  {t['name']}" + (f"    Script: {t['script']}" if t["script"] else ""))
         for q in t["passes"]:
             states = ", ".join(f"{k}={v}" for k, v in q["states"].items())
-            out.append(f"    pass {q['name']}: {q['vertex']} / {q['pixel']}" + (f"  [{states}]" if states else ""))
+            stages = " / ".join(str(q[k]) for k in ("vertex", "geometry", "pixel") if k in q)
+            out.append(f"    pass {q['name']}: {stages}" + (f"  [{states}]" if states else ""))
             if q["script"]:
                 out.append(f"      Script: {q['script']}")
     out += ["", "parameters:"]
