@@ -23,6 +23,8 @@ class Dialect:
     texture_samples: bool = False   # textureSamples (GLSL 4.50)
     sampler_lod_bias: bool = True   # samplers have a LOD bias (else fxc adds it to the sampling calls)
     texture_1d: bool = True         # sampler1D exists (else 1D textures are 2D textures of height 1)
+    texture_buffer: bool = True     # samplerBuffer (Buffer<T>; OpenGL ES from 3.20)
+    texture_multisample: bool = True  # sampler2DMS / sampler2DMSArray (OpenGL ES from 3.10 / 3.20)
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
     clip_z_zero_to_one: bool = False  # clip-space z in [0, w] as in Direct3D (Vulkan): no z remap
@@ -34,7 +36,7 @@ DIALECTS = {
     "glsl330": Dialect("glsl330", "#version 330 core",
                        packing="GL_ARB_shading_language_packing", texture_gather="GL_ARB_texture_gather"),
     "es300": Dialect("es300", "#version 300 es", es=True, texture_gather="", sampler_lod_bias=False,
-                     texture_1d=False),
+                     texture_1d=False, texture_buffer=False, texture_multisample=False),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, bit_builtins=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, gather_dynamic_offset=True, texture_query_levels=True, texture_samples=True,
                        derivative_control=True,

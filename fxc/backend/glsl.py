@@ -1013,6 +1013,12 @@ class Emitter:
         if obj_t.dim == "1darray" and not self.d.texture_1d:
             raise Unsupported(f"{self.d.name} has no 1D texture arrays ('{tvar.name}'); declare a Texture2DArray "
                               f"of height 1", e.span)
+        if obj_t.dim == "buffer" and not self.d.texture_buffer:
+            raise Unsupported(f"{self.d.name} has no buffer textures ('{tvar.name}' is a {obj_t.kind}): samplerBuffer "
+                              f"needs OpenGL ES 3.20; compile for glsl330 or glsl450", e.span)
+        if obj_t.dim in intrinsics.MULTISAMPLED and not self.d.texture_multisample:
+            raise Unsupported(f"{self.d.name} has no multisampled textures ('{tvar.name}' is a {obj_t.kind}): "
+                              f"sampler2DMS needs OpenGL ES 3.10; compile for glsl330 or glsl450", e.span)
         how = {"Sample": "implicit", "SampleCmp": "implicit", "SampleBias": "bias", "SampleLevel": "lod",
                "SampleGrad": "grad"}.get(name)
         bias = self.lod_bias(b, e, how) if how else None
@@ -1044,14 +1050,7 @@ class Emitter:
             return self.compare(name, s, f"vec{n + 1}({uv(rest[0])}, {rest[1]})",
                                 off(rest[2]) if len(rest) > 2 else None)
         if name == "Load":
-            n = T.components(e.args[0].type)
-            loc = self.expr(e.args[0], POSTFIX)
-            if n == 1:
-                return f"texelFetch({s}, {loc})"
-            coord = off(f"{loc}.{SWIZZLE[:n - 1]}" if n > 2 else f"{loc}.x")   # (on a row: ivec2(x, 0))
-            if len(a) > 1:
-                return f"texelFetchOffset({s}, {coord}, {loc}.{SWIZZLE[n - 1]}, {off(a[1])})"
-            return f"texelFetch({s}, {coord}, {loc}.{SWIZZLE[n - 1]})"
+            return self.load(e, s, a, off)
         if name == "GetDimensions":
             return self.dimensions(e, s, b, a)
         if name == "Gather":
@@ -1065,6 +1064,38 @@ class Emitter:
                                   f"does not have; write the offset as a literal", offset.span or e.span)
             return f"textureGatherOffset({s}, {rest[0]}, {rest[1]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    def load(self, e: ir.MethodCall, s: str, a: list[str], off) -> str:
+        """Load: texelFetch of the location's texel coordinates and its last component, the mip
+        level; a multisampled texture's location is all coordinates, and its sample index a
+        separate argument (GLSL has no texelFetchOffset for it: the offset is added)."""
+        loc = e.args[0]
+        n = T.components(loc.type)
+        if e.obj.type.dim in intrinsics.MULTISAMPLED:
+            coord = self.expr(loc, ASSIGN) if len(a) < 3 else \
+                f"{self.expr(loc, POSTFIX)} + {self.expr(e.args[2], POSTFIX)}"
+            return f"texelFetch({s}, {coord}, {a[1]})"
+        if n == 1:
+            return f"texelFetch({s}, {self.expr(loc, ASSIGN)})"
+        coord, lod = self.location_parts(loc, n)
+        coord = off(coord)   # (on a row: ivec2(x, 0))
+        if len(a) > 1:
+            return f"texelFetchOffset({s}, {coord}, {lod}, {off(a[1])})"
+        return f"texelFetch({s}, {coord}, {lod})"
+
+    def location_parts(self, loc: ir.Expr, n: int) -> tuple[str, str]:
+        """A Load location's texel coordinates and mip level: the constructor's own arguments where
+        it is built as `int3(xy, mip)` (what `T[xy]` and `T.mips[mip][xy]` check into), else
+        swizzles of the value."""
+        coord_t = T.INT if n == 2 else T.Vector(Kind.INT, n - 1)
+        if isinstance(loc, ir.Construct) and len(loc.args) > 1 and T.components(loc.args[-1].type) == 1 \
+                and sum(T.components(x.type) for x in loc.args[:-1]) == n - 1:
+            coord = loc.args[0] if len(loc.args) == 2 and loc.args[0].type == coord_t else \
+                ir.Construct(coord_t, loc.args[:-1], span=loc.span)
+            mip = loc.args[-1] if loc.args[-1].type == T.INT else ir.Construct(T.INT, loc.args[-1:], span=loc.span)
+            return self.expr(coord, ASSIGN), self.expr(mip, ASSIGN)
+        text = self.expr(loc, POSTFIX)
+        return f"{text}.{SWIZZLE[:n - 1]}" if n > 2 else f"{text}.x", f"{text}.{SWIZZLE[n - 1]}"
 
     def compare(self, name: str, s: str, coord: str, offset: str | None) -> str:
         """SampleCmp (implicit LOD) and SampleCmpLevelZero (level 0), with or without an offset."""

@@ -16,6 +16,7 @@ from ..dataclass_cache import dataclass
 from ..diagnostics import Diagnostics, Note, closest
 from ..source import Span
 from ..syntax import ast as A
+from ..syntax.printer import print_expr
 from . import intrinsics, ir
 from . import types as T
 from .fold import NotConstant, fold
@@ -962,6 +963,12 @@ class Checker:
         if repeated:
             self.error("bad-lvalue", f"{what}: a swizzle that repeats a component cannot be written", span)
             return False
+        if isinstance(root, ir.MethodCall) and isinstance(root.obj.type, T.Texture):
+            rw = f"RW{root.obj.type.kind}"
+            self.error("bad-lvalue", f"{what}: '{_describe_object(root.obj)}' is a {root.obj.type.kind}, a read-only "
+                       f"resource; {rw + ' (an unordered-access view)' if rw in T.TEXTURE_DIMS else 'a writable one'} "
+                       "is not supported by fxc", span)
+            return False
         if not isinstance(root, ir.VarRef):
             self.error("bad-lvalue", f"{what} needs a variable, not an expression", span)
             return False
@@ -1046,7 +1053,94 @@ class Checker:
         return ir.Construct(t, tuple(args), span=e.span)
 
     def expr_Index(self, e: A.Index):
-        base, index = self.expr(e.obj), self.expr(e.index)
+        inner = e.obj
+        if isinstance(inner, A.Index) and isinstance(inner.obj, A.Member) \
+                and inner.obj.name in intrinsics.INDEXING_ACCESSORS:
+            obj = self.expr(inner.obj.obj)       # T.mips[mip][location], T.sample[sample][location]
+            if obj is None:
+                return None
+            if isinstance(obj.type, T.Texture):
+                return self.resource_read(obj, inner.obj, inner.index, e.index, e)
+            return self.index(self.index(self.member(obj, inner.obj), inner), e)
+        if isinstance(inner, A.Member) and inner.name in intrinsics.INDEXING_ACCESSORS:
+            obj = self.expr(inner.obj)
+            if obj is not None and isinstance(obj.type, T.Texture):
+                return self.resource_read(obj, inner, e.index, None, e)
+            return self.index(None if obj is None else self.member(obj, inner), e)
+        base = self.expr(e.obj)
+        if base is not None and isinstance(base.type, T.Texture):
+            return self.resource_read(base, None, None, e.index, e)
+        return self.index(base, e)
+
+    def resource_read(self, obj: ir.Expr, accessor: A.Member | None, first: A.Expr | None,
+                      location: A.Expr | None, e: A.Index) -> ir.Expr | None:
+        """`T[location]`, `T.mips[mip][location]`, `T.sample[sample][location]`: the Load call
+        that reads the same texel (intrinsics.RESOURCE_INDEXING), located at the user's index."""
+        tex = obj.type
+        shape = intrinsics.RESOURCE_INDEXING.get(tex.kind)
+        op = accessor.name if accessor is not None else "[]"
+        name = _describe_object(obj)
+        if shape is None or op not in shape.operators:
+            self.error("bad-index", self._no_operator(tex, op, name, shape), accessor.span if accessor else e.span)
+            return None
+        words = f"a uint{shape.size if shape.size > 1 else ''} ({shape.components})"
+        if location is None:
+            self.error("bad-index", f"'{name}.{op}[{print_expr(first)}]' needs a second index, the texel's location, "
+                       f"{words}: {name}.{op}[{'mip' if op == 'mips' else 'sample'}][location]", e.span)
+            return None
+        first_ir = self.expr(first) if first is not None else None
+        where = self.expr(location)
+        if where is None or (first is not None and first_ir is None):
+            return None
+        target = T.Scalar(Kind.UINT) if shape.size == 1 else T.Vector(Kind.UINT, shape.size)
+        hint = f"; another mip level is read as {name}.mips[mip][location]" \
+            if op == "[]" and "mips" in shape.operators else ""
+        pos = self.resource_location(where, target, f"the location of {name}[...] is {words}", location.span, hint)
+        what = {"mips": "mip level", "sample": "sample index"}.get(op)
+        level = self.resource_location(first_ir, T.UINT, f"the {what} of {name}.{op}[...] is a uint",
+                                       first.span) if first is not None else ir.Const(T.INT, 0, span=e.span)
+        if pos is None or level is None:
+            return None
+        if tex.dim in intrinsics.MULTISAMPLED:      # Load(location, sampleIndex)
+            args = (_as_int(pos), _as_int(level))
+        elif tex.dim == "buffer":                    # Load(index)
+            args = (_as_int(pos),)
+        else:                                        # Load(int_n+1(location, mip))
+            args = (ir.Construct(T.Vector(Kind.INT, shape.size + 1), (pos, level), span=location.span),)
+        resolved = intrinsics.resolve_method(tex, "Load", [a.type for a in args])
+        return ir.MethodCall(resolved.ret, obj, "Load", args, resolved, span=e.span)
+
+    def resource_location(self, x: ir.Expr, target: T.Type, what: str, span, hint: str = "") -> ir.Expr | None:
+        """An index of a resource operator converted to its uint type as an argument would be
+        (a float truncated, a vector's extra components dropped with the X3206 warning), and
+        what the index is where it cannot be."""
+        rank = T.conversion_rank(x.type, target)
+        if rank is None:
+            self.error("bad-index", f"{what}, not '{x.type}'", span)
+            return None
+        if rank is Rank.TRUNCATION:
+            self.warning("truncation", f"implicit truncation of vector type: '{x.type}' to '{target}': {what}{hint}",
+                         span)
+        return x if x.type == target else ir.Convert(target, x, span=x.span)
+
+    @staticmethod
+    def _no_operator(tex: T.Texture, op: str, name: str, shape) -> str:
+        if shape is None:
+            read = "sample it (Sample, SampleLevel)" if tex.dim in ("cube", "cubearray") else \
+                "read it through a sampler" if tex.kind.startswith("texture") else None
+            if tex.kind.startswith("RW") or "Buffer" in tex.kind and tex.kind != "Buffer":
+                what = "unordered-access views" if tex.kind.startswith("RW") else "structured and byte-address buffers"
+                return (f"'{tex}' cannot be indexed: fxc does not support {what} ({tex.kind}); "
+                        "index a read-only texture (Texture2D, ...) or a Buffer")
+            return f"'{tex}' cannot be indexed{'; ' + read if read else ''}"
+        have = [f"{name}[location]" if o == "[]" else f"{name}.{o}[{'mip' if o == 'mips' else 'sample'}][location]"
+                for o in shape.operators]
+        if op == "[]":
+            return f"'{tex}' has no [] operator; read a sample as {' or '.join(have)}"
+        return f"'{tex}' has no '.{op}'; read it as {' or '.join(have)}"
+
+    def index(self, base: ir.Expr | None, e: A.Index) -> ir.Expr | None:
+        index = self.expr(e.index)
         if base is None or index is None:
             return None
         bt = base.type
@@ -1075,8 +1169,9 @@ class Checker:
 
     def expr_Member(self, e: A.Member):
         base = self.expr(e.obj)
-        if base is None:
-            return None
+        return None if base is None else self.member(base, e)
+
+    def member(self, base: ir.Expr, e: A.Member) -> ir.Expr | None:
         bt = base.type
         if isinstance(bt, T.Struct):
             f = bt.field(e.name)
@@ -1099,6 +1194,12 @@ class Checker:
                 return None
             t = T.Scalar(bt.kind) if len(elems) == 1 else T.Vector(bt.kind, len(elems))
             return ir.MatrixSwizzle(t, base, elems, span=e.span)
+        shape = intrinsics.RESOURCE_INDEXING.get(bt.kind) if isinstance(bt, T.Texture) else None
+        if shape is not None and e.name in shape.operators:
+            name = _describe_object(base)
+            self.error("bad-index", f"'{name}.{e.name}' is not a value: read a texel as "
+                       f"{name}.{e.name}[{'mip' if e.name == 'mips' else 'sample'}][location]", e.span)
+            return None
         self.error("no-member", f"'{bt}' has no member '{e.name}'", e.span)
         return None
 
@@ -1352,6 +1453,16 @@ def _always_returns(s) -> bool:
     if isinstance(s, ir.DoWhile):
         return _always_returns(s.body)
     return False
+
+
+def _describe_object(x: ir.Expr) -> str:
+    """How a diagnostic names a texture: by its variable, else by its type."""
+    return x.var.name if isinstance(x, ir.VarRef) else str(x.type)
+
+
+def _as_int(x: ir.Expr) -> ir.Expr:
+    """A uint location or index as the int Load takes (the same bits, as HLSL converts)."""
+    return ir.Convert(T.with_kind(x.type, Kind.INT), x, span=x.span) if x.type.kind is not Kind.INT else x
 
 
 def _describe(e: A.Expr) -> str:

@@ -193,7 +193,9 @@ ROWS: list[Intrinsic] = [
     _row("SampleCmpLevelZero", "float NAME(SamplerComparisonState s, C t, float cmp)",
          "float NAME(SamplerComparisonState s, C t, float cmp, O offset)", min_sm=4.0, method_of="texture",
          objects=_NO_3D),
-    _row("Load", "E NAME(L location)", "E NAME(L location, O offset)", min_sm=4.0, method_of="texture"),
+    _row("Load", "E NAME(L location)", "E NAME(L location, O offset)",
+         "E NAME(LS location, S sampleIndex)", "E NAME(LS location, S sampleIndex, O offset)",
+         min_sm=4.0, method_of="texture", doc="a multisampled texture's location has no mip level and takes a sample index"),
     _row("Gather", "E4 NAME(SamplerState s, C t)", "E4 NAME(SamplerState s, C t, O offset)",
          min_sm=4.1, method_of="texture", objects=(2, "2darray", "cube", "cubearray"),
          doc="the four texels bilinear filtering would use (red components), of the texture's component type"),
@@ -252,12 +254,50 @@ def _vec(kind: Kind, n: int | None) -> Type | None:
 
 
 def method_types(tex: T.Texture) -> dict[str, Type | None]:
-    """What C, L, O, G and E stand for on this texture."""
+    """What C, L, LS, S, O, G and E stand for on this texture (L and LS: the Load location of a
+    texture with mip levels / of a multisampled one, which takes a sample index S instead)."""
     coords = _TEXTURE_COORDS.get(tex.dim, (2, 3, 2, 2))
     element = tex.element or T.Vector(Kind.FLOAT, 4)
-    return {"C": _vec(Kind.FLOAT, coords[0]), "L": _vec(Kind.INT, coords[1]),
+    multisampled = tex.dim in MULTISAMPLED
+    location = _vec(Kind.INT, coords[1])
+    return {"C": _vec(Kind.FLOAT, coords[0]), "L": None if multisampled else location,
+            "LS": location if multisampled else None, "S": T.INT if multisampled else None,
             "O": _vec(Kind.INT, coords[2]), "G": _vec(Kind.FLOAT, coords[3]), "E": element,
             "E4": T.Vector(T.kind_of(element) or Kind.FLOAT, 4)}
+
+
+MULTISAMPLED = ("2dms", "2dmsarray")
+
+
+# --------------------------------------------------------------------------- resource indexing
+# Direct3D 10's read-only resource operators (Microsoft's Operator[], mips.Operator[][] and
+# sample.Operator[][] pages of each texture object): `T[location]` reads the texel at mip level 0
+# (sample 0 of a Texture2DMS), `T.mips[mip][location]` one of mip level `mip`, and
+# `T.sample[sample][location]` one sample of a multisampled texture.  Each reads what
+# `T.Load(...)` reads, and is checked into that Load call.  Per texture object: the uint location's
+# components (what they mean, for diagnostics), and the operators it has.
+
+@dataclass(frozen=True)
+class ResourceIndexing:
+    components: str                 # the location's components, as Microsoft's pages name them
+    operators: tuple[str, ...]      # "[]" (Operator[]), "mips", "sample"
+
+    @property
+    def size(self) -> int:
+        return self.components.count(",") + 1
+
+
+RESOURCE_INDEXING: dict[str, ResourceIndexing] = {
+    "Buffer": ResourceIndexing("index", ("[]",)),
+    "Texture1D": ResourceIndexing("x", ("[]", "mips")),
+    "Texture1DArray": ResourceIndexing("x, array slice", ("[]", "mips")),
+    "Texture2D": ResourceIndexing("x, y", ("[]", "mips")),
+    "Texture2DArray": ResourceIndexing("x, y, array slice", ("[]", "mips")),
+    "Texture3D": ResourceIndexing("x, y, z", ("[]", "mips")),
+    "Texture2DMS": ResourceIndexing("x, y", ("[]", "sample")),
+    "Texture2DMSArray": ResourceIndexing("x, y, array slice", ("sample",)),
+}
+INDEXING_ACCESSORS = ("mips", "sample")   # the members that take the first of two indexes
 
 
 def dimension_signatures(tex: T.Texture) -> list[Signature]:
