@@ -859,6 +859,110 @@ CASES = [
      "t.fx:1:11: error: 'float4x4' is not a texture element type [bad-type]\n"
      'Texture2D<float4x4> t;\n'
      '          ^~~~~~~~\n'),
+    # ---- resource indexing: T[location], T.mips[mip][location], T.sample[sample][location] (Microsoft's
+    #      Operator[] pages); read-only, so never written
+    ('index_texture_location_too_small',
+     'Texture3D t; float4 f() { return t[uint2(1, 2)]; }',
+     "t.fx:1:36: error: the location of t[...] is a uint3 (x, y, z), not 'uint2' [bad-index]\n"
+     'Texture3D t; float4 f() { return t[uint2(1, 2)]; }\n'
+     '                                   ^~~~~~~~~~~\n'),
+    ('index_texture_location_not_numeric',
+     'Texture2D t; SamplerState s; float4 f() { return t[s]; }',
+     "t.fx:1:52: error: the location of t[...] is a uint2 (x, y), not 'SamplerState' [bad-index]\n"
+     'Texture2D t; SamplerState s; float4 f() { return t[s]; }\n'
+     '                                                   ^\n'),
+    ('index_texture_mip_not_numeric',
+     'Texture2D t; SamplerState s; float4 f(uint2 p) { return t.mips[s][p]; }',
+     "t.fx:1:64: error: the mip level of t.mips[...] is a uint, not 'SamplerState' [bad-index]\n"
+     'Texture2D t; SamplerState s; float4 f(uint2 p) { return t.mips[s][p]; }\n'
+     '                                                               ^\n'),
+    ('index_buffer_mips',
+     'Buffer<float4> b; float4 f() { return b.mips[0][1]; }',
+     "t.fx:1:39: error: 'Buffer<float4>' has no '.mips'; read it as b[location] [bad-index]\n"
+     'Buffer<float4> b; float4 f() { return b.mips[0][1]; }\n'
+     '                                      ^~~~~~\n'),
+    ('index_multisampled_mips',
+     'Texture2DMS<float4, 4> t; float4 f(uint2 p) { return t.mips[0][p]; }',
+     "t.fx:1:54: error: 'Texture2DMS<float4, 4>' has no '.mips'; read it as t[location] or t.sample[sample][location] [bad-index]\n"
+     'Texture2DMS<float4, 4> t; float4 f(uint2 p) { return t.mips[0][p]; }\n'
+     '                                                     ^~~~~~\n'),
+    ('index_sample_of_texture2d',
+     'Texture2D t; float4 f(uint2 p) { return t.sample[0][p]; }',
+     "t.fx:1:41: error: 'Texture2D' has no '.sample'; read it as t[location] or t.mips[mip][location] [bad-index]\n"
+     'Texture2D t; float4 f(uint2 p) { return t.sample[0][p]; }\n'
+     '                                        ^~~~~~~~\n'),
+    ('index_mips_once',
+     'Texture2D t; float4 f() { return t.mips[1]; }',
+     "t.fx:1:34: error: 't.mips[1]' needs a second index, the texel's location, a uint2 (x, y): t.mips[mip][location] [bad-index]\n"
+     'Texture2D t; float4 f() { return t.mips[1]; }\n'
+     '                                 ^~~~~~~~~\n'),
+    ('index_sample_once',
+     'Texture2DMS<float4, 4> t; float4 f() { return t.sample[3]; }',
+     "t.fx:1:47: error: 't.sample[3]' needs a second index, the texel's location, a uint2 (x, y): t.sample[sample][location] [bad-index]\n"
+     'Texture2DMS<float4, 4> t; float4 f() { return t.sample[3]; }\n'
+     '                                              ^~~~~~~~~~~\n'),
+    ('index_mips_not_indexed',
+     'Texture2D t; float4 f() { return t.mips; }',
+     "t.fx:1:34: error: 't.mips' is not a value: read a texel as t.mips[mip][location] [bad-index]\n"
+     'Texture2D t; float4 f() { return t.mips; }\n'
+     '                                 ^~~~~~\n'),
+    ('index_cube',
+     'TextureCube t; float4 f(uint3 p) { return t[p]; }',
+     "t.fx:1:43: error: 'TextureCube' cannot be indexed; sample it (Sample, SampleLevel) [bad-index]\n"
+     'TextureCube t; float4 f(uint3 p) { return t[p]; }\n'
+     '                                          ^~~~\n'),
+    ('index_multisampled_array',
+     'Texture2DMSArray<float4, 4> t; float4 f(uint3 p) { return t[p]; }',
+     "t.fx:1:59: error: 'Texture2DMSArray<float4, 4>' has no [] operator; read a sample as t.sample[sample][location] [bad-index]\n"
+     'Texture2DMSArray<float4, 4> t; float4 f(uint3 p) { return t[p]; }\n'
+     '                                                          ^~~~\n'),
+    ('index_dx9_texture',
+     'texture t; float4 f(uint2 p) { return t[p]; }',
+     "t.fx:1:39: error: 'texture' cannot be indexed; read it through a sampler [bad-index]\n"
+     'texture t; float4 f(uint2 p) { return t[p]; }\n'
+     '                                      ^~~~\n'),
+    ('index_rw_texture',
+     'RWTexture2D<float4> t; float4 f(uint2 p) { return t[p]; }',
+     "t.fx:1:51: error: 'RWTexture2D<float4>' cannot be indexed: fxc does not support unordered-access views (RWTexture2D); index a read-only texture (Texture2D, ...) or a Buffer [bad-index]\n"
+     'RWTexture2D<float4> t; float4 f(uint2 p) { return t[p]; }\n'
+     '                                                  ^~~~\n'),
+    ('index_texture_written',
+     'Texture2D t; void f(uint2 p) { t[p] = 1; }',
+     "t.fx:1:32: error: assignment: 't' is a Texture2D, a read-only resource; RWTexture2D (an unordered-access view) is not supported by fxc [bad-lvalue]\n"
+     'Texture2D t; void f(uint2 p) { t[p] = 1; }\n'
+     '                               ^~~~\n'),
+    ('index_texture_component_written',
+     'Texture2D<float4> t; void f(uint2 p) { t.mips[1][p].x += 1; }',
+     "t.fx:1:40: error: assignment: 't' is a Texture2D, a read-only resource; RWTexture2D (an unordered-access view) is not supported by fxc [bad-lvalue]\n"
+     'Texture2D<float4> t; void f(uint2 p) { t.mips[1][p].x += 1; }\n'
+     '                                       ^~~~~~~~~~~~~~\n'),
+    ('index_buffer_incremented',
+     'Buffer<float4> b; void f() { b[2]++; }',
+     "t.fx:1:30: error: '++': 'b' is a Buffer, a read-only resource; RWBuffer (an unordered-access view) is not supported by fxc [bad-lvalue]\n"
+     'Buffer<float4> b; void f() { b[2]++; }\n'
+     '                             ^~~~\n'),
+    ('index_multisampled_written',
+     'Texture2DMS<float4, 4> t; void f(uint2 p) { t.sample[1][p] = 0; }',
+     "t.fx:1:45: error: assignment: 't' is a Texture2DMS, a read-only resource; a writable one is not supported by fxc [bad-lvalue]\n"
+     'Texture2DMS<float4, 4> t; void f(uint2 p) { t.sample[1][p] = 0; }\n'
+     '                                            ^~~~~~~~~~~~~~\n'),
+    ('index_texture_in_shader_model_3',
+     'Texture2D t;\nfloat4 VS(float4 p : POSITION) : POSITION { return p; }\nfloat4 PS() : COLOR { return t[uint2(0, 0)] + t.mips[1][uint2(0, 0)]; }\ntechnique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }',
+     "t.fx:3:30: error: 'Texture2D[]' needs shader model 4; the profile is ps_3_0 [needs-shader-model]\n"
+     'float4 PS() : COLOR { return t[uint2(0, 0)] + t.mips[1][uint2(0, 0)]; }\n'
+     '                             ^~~~~~~~~~~~~~\n'
+     "fxc: note: in pixel shader 'PS' (ps_3_0) of pass 'P' of technique 'T'\n"
+     "t.fx:3:47: error: 'Texture2D.mips[][]' needs shader model 4; the profile is ps_3_0 [needs-shader-model]\n"
+     'float4 PS() : COLOR { return t[uint2(0, 0)] + t.mips[1][uint2(0, 0)]; }\n'
+     '                                              ^~~~~~~~~~~~~~~~~~~~~~\n'
+     "fxc: note: in pixel shader 'PS' (ps_3_0) of pass 'P' of technique 'T'\n"),
+    ('load_multisampled_without_sample',
+     'Texture2DMS<float4, 4> t; float4 f(int2 p) { return t.Load(p); }',
+     "t.fx:1:53: error: no matching overload of 'Load' for (int2): a multisampled texture's location has no mip level, and a sample index follows it [no-overload]\n"
+     'Texture2DMS<float4, 4> t; float4 f(int2 p) { return t.Load(p); }\n'
+     '                                                    ^~~~~~~~~\n'
+     'fxc: note: candidate: float4 Load(int2 location, int sampleIndex)\n'
+     'fxc: note: candidate: float4 Load(int2 location, int sampleIndex, int2 offset)\n'),
     # ---- stage rules
     ('tex2D_in_vertex_shader',
      'sampler2D s;\nfloat4 VS(float4 p : POSITION) : POSITION { return tex2D(s, p.xy); }\nfloat4 PS() : COLOR { return 1; }\ntechnique T { pass P { VertexShader = compile vs_3_0 VS(); PixelShader = compile ps_3_0 PS(); } }',

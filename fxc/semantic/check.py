@@ -1108,7 +1108,8 @@ class Checker:
         else:                                        # Load(int_n+1(location, mip))
             args = (ir.Construct(T.Vector(Kind.INT, shape.size + 1), (pos, level), span=location.span),)
         resolved = intrinsics.resolve_method(tex, "Load", [a.type for a in args])
-        return ir.MethodCall(resolved.ret, obj, "Load", args, resolved, span=e.span)
+        written = f"{tex.kind}[]" if op == "[]" else f"{tex.kind}.{op}[][]"
+        return ir.MethodCall(resolved.ret, obj, "Load", args, resolved, span=e.span, written=written)
 
     def resource_location(self, x: ir.Expr, target: T.Type, what: str, span, hint: str = "") -> ir.Expr | None:
         """An index of a resource operator converted to its uint type as an argument would be

@@ -210,7 +210,8 @@ class EntryChecker:
                         self.error("wrong-stage", f"'{node.name}' is only available in {allowed} shaders{hint}",
                                    node.span, role)
                     elif sm < row.min_sm:
-                        self.error("needs-shader-model", f"'{node.name}' needs shader model {row.min_sm:g}; "
+                        what = getattr(node, "written", None) or node.name
+                        self.error("needs-shader-model", f"'{what}' needs shader model {row.min_sm:g}; "
                                    f"the profile is {profile}", node.span, role)
                 elif isinstance(node, ir.Discard) and stage != "ps":
                     self.error("wrong-stage", "'discard' is only allowed in pixel shaders", node.span, role)

@@ -267,6 +267,8 @@ def method_types(tex: T.Texture) -> dict[str, Type | None]:
 
 
 MULTISAMPLED = ("2dms", "2dmsarray")
+# why a signature with this placeholder does not fit the object, where "takes no 'x' argument" misleads
+_NOT_TAKEN = {"L": "a multisampled texture's location has no mip level, and a sample index follows it"}
 
 
 # --------------------------------------------------------------------------- resource indexing
@@ -511,7 +513,7 @@ def _try_signature(row: Intrinsic, sig: Signature, args: list[Type],
     for p, a in zip(sig.params, args):
         pt = _derived(p.type, bound, extra)
         if pt is None:
-            return f"this object takes no '{p.name}' argument"
+            return _NOT_TAKEN.get(p.type, f"this object takes no '{p.name}' argument")
         rank = T.conversion_rank(a, pt)
         if rank is None:
             return f"cannot convert argument '{p.name}' from '{a}' to '{pt}'"

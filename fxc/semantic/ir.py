@@ -196,6 +196,7 @@ class MethodCall(Expr):
     args: tuple[Expr, ...]
     resolved: Resolved = field(compare=False, repr=False)
     span: Span | None = _span()
+    written: str | None = field(default=None, compare=False)  # how diagnostics name it when not a call: 'T[]'
 
 
 # --------------------------------------------------------------------------- statements
