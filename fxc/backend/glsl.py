@@ -1090,10 +1090,11 @@ class Emitter:
         coord_t = T.INT if n == 2 else T.Vector(Kind.INT, n - 1)
         if isinstance(loc, ir.Construct) and len(loc.args) > 1 and T.components(loc.args[-1].type) == 1 \
                 and sum(T.components(x.type) for x in loc.args[:-1]) == n - 1:
-            coord = loc.args[0] if len(loc.args) == 2 and loc.args[0].type == coord_t else \
-                ir.Construct(coord_t, loc.args[:-1], span=loc.span)
-            mip = loc.args[-1] if loc.args[-1].type == T.INT else ir.Construct(T.INT, loc.args[-1:], span=loc.span)
-            return self.expr(coord, ASSIGN), self.expr(mip, ASSIGN)
+            def as_int(args: tuple, t: T.Type) -> ir.Expr:
+                if len(args) > 1:
+                    return ir.Construct(t, args, span=loc.span)
+                return args[0] if args[0].type == t else ir.Convert(t, args[0], span=loc.span)
+            return self.expr(as_int(loc.args[:-1], coord_t), ASSIGN), self.expr(as_int(loc.args[-1:], T.INT), ASSIGN)
         text = self.expr(loc, POSTFIX)
         return f"{text}.{SWIZZLE[:n - 1]}" if n > 2 else f"{text}.x", f"{text}.{SWIZZLE[n - 1]}"
 

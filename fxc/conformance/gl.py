@@ -243,6 +243,16 @@ class SpirvProgram:
     zero_to_one: bool = False                     # glslang's clip space (z in [0, w])
 
 
+# the multisampled texture's fill: one triangle over the target, each sample (x, y, sample, 1)
+_FULL_SCREEN_VS = """#version 400 core
+void main() { gl_Position = vec4(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID >> 1) * 4 - 1), 0.0, 1.0); }
+"""
+_SAMPLE_IDS_FS = """#version 400 core
+out vec4 color;
+void main() { color = vec4(floor(gl_FragCoord.xy), float(gl_SampleID), 1.0); }
+"""
+
+
 class RenderError(Exception):
     """The driver refused a program (its log is the message)."""
 
@@ -259,6 +269,7 @@ class Renderer:
         if self.ctx is None:
             raise RenderError("EGL offers no OpenGL ES 3 context")
         self._textures: dict[tuple, int] = {}
+        self._keep: list = []          # moderngl objects behind known textures (buffer, multisampled)
         self._copy = None
         self._framebuffers: dict[int, int] = {}
 
@@ -274,6 +285,8 @@ class Renderer:
         if key in self._textures:
             return self._textures[key]
         GL = gl()
+        if kind == "2dms":
+            return self._texture_multisampled(elem, key)
         name = int(GL.glGenTextures(1))
         data = TX.levels(kind)
         if kind == "1d" and self.api == "es":  # no 1D textures: 2D ones of height 1 (reflection.md)
@@ -307,17 +320,54 @@ class Renderer:
                 for f, a in enumerate(faces):
                     GL.glTexImage2D(GL.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, lv, internal, a.shape[1], a.shape[0], 0,
                                     fmt, typ, np.ascontiguousarray(a, cast))
+        elif kind == "2darray":
+            target = GL.GL_TEXTURE_2D_ARRAY
+            GL.glBindTexture(target, name)
+            for lv, a in enumerate(data):
+                GL.glTexImage3D(target, lv, internal, a.shape[2], a.shape[1], a.shape[0], 0, fmt, typ,
+                                np.ascontiguousarray(a, cast))
+        elif kind == "buffer":  # a buffer object's bytes, seen as texels
+            target = GL.GL_TEXTURE_BUFFER
+            store = self.ctx.buffer(np.ascontiguousarray(data[0], cast).tobytes())
+            self._keep.append(store)
+            GL.glBindTexture(target, name)
+            GL.glTexBuffer(target, internal, store.glo)
         else:  # depth
             target = GL.GL_TEXTURE_2D
             GL.glBindTexture(target, name)
             a = data[0]
             GL.glTexImage2D(target, 0, GL.GL_DEPTH_COMPONENT32F, a.shape[1], a.shape[0], 0, GL.GL_DEPTH_COMPONENT,
                             GL.GL_FLOAT, np.ascontiguousarray(a, "f4"))
-        GL.glTexParameteri(target, GL.GL_TEXTURE_BASE_LEVEL, 0)
-        GL.glTexParameteri(target, GL.GL_TEXTURE_MAX_LEVEL, len(data) - 1)
+        if kind != "buffer":
+            GL.glTexParameteri(target, GL.GL_TEXTURE_BASE_LEVEL, 0)
+            GL.glTexParameteri(target, GL.GL_TEXTURE_MAX_LEVEL, len(data) - 1)
         GL.glBindTexture(target, 0)
         self._textures[key] = (target, name)
         return target, name
+
+    def _texture_multisampled(self, elem: str, key: tuple) -> tuple[int, int]:
+        """The 4x4 texture of TX.SAMPLES samples, each (x, y, sample, 1): no upload reaches the
+        samples of a multisampled texture, so a draw shaded per sample (gl_SampleID) writes them.
+        The case's framebuffer, viewport and vertex array, bound before the textures are, are
+        bound again afterwards."""
+        if elem != "f" or self.api != "gl":
+            raise RenderError("the known multisampled texture is a float one, on desktop GL")
+        GL = gl()
+        bound = [int(GL.glGetIntegerv(q)) for q in (GL.GL_DRAW_FRAMEBUFFER_BINDING, GL.GL_VERTEX_ARRAY_BINDING)]
+        viewport = [int(v) for v in GL.glGetIntegerv(GL.GL_VIEWPORT)]
+        tex = self.ctx.texture((4, 4), 4, dtype="f4", samples=TX.SAMPLES)
+        fbo = self.ctx.framebuffer(color_attachments=[tex])
+        prog = self.ctx.program(vertex_shader=_FULL_SCREEN_VS, fragment_shader=_SAMPLE_IDS_FS)
+        vao = self.ctx.vertex_array(prog, [])
+        fbo.use()
+        vao.render(mode=4, vertices=3)  # TRIANGLES: one triangle over the whole target
+        self._release(vao, prog, fbo)
+        self._keep.append(tex)
+        GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, bound[0])
+        GL.glBindVertexArray(bound[1])
+        GL.glViewport(*viewport)
+        self._textures[key] = (GL.GL_TEXTURE_2D_MULTISAMPLE, tex.glo)
+        return self._textures[key]
 
     def _kind(self, b: TextureBinding) -> str:
         """The known texture a binding reads: a 1D one where the reflection says the sampler is a

@@ -36,9 +36,9 @@ vec4 PS(VSOut i)
     uint ch;
     (cw = uint(textureSize(Env, 0).x), ch = uint(textureSize(Env, 0).y));
     (rw = uint(textureSize(Row, 0)));
-    vec4 row = texture(Row_Point, i.uv.x) + textureOffset(Row_Point, i.uv.x, 1) + textureLod(Row_Point, i.uv.x, 1.0) + texture(Row_Point, i.uv.x, 0.5) + textureGrad(Row_Point, i.uv.x, 0.25, 0.5) + texelFetchOffset(Row, ivec2(i.pos.x, 0).x, ivec2(i.pos.x, 0).y, -1);
-    ivec4 n = texelFetch(IntGrid, ivec3(1, 2, 0).xy, ivec3(1, 2, 0).z);
-    uvec4 u = texelFetch(UintGrid, ivec3(i.pos.xy, 0).xy, ivec3(i.pos.xy, 0).z);
+    vec4 row = texture(Row_Point, i.uv.x) + textureOffset(Row_Point, i.uv.x, 1) + textureLod(Row_Point, i.uv.x, 1.0) + texture(Row_Point, i.uv.x, 0.5) + textureGrad(Row_Point, i.uv.x, 0.25, 0.5) + texelFetchOffset(Row, int(i.pos.x), 0, -1);
+    ivec4 n = texelFetch(IntGrid, ivec2(1, 2), 0);
+    uvec4 u = texelFetch(UintGrid, ivec2(i.pos.xy), 0);
     float lit = textureOffset(ShadowMap_Less, vec3(i.uv, 0.5), ivec2(1, -1)) + textureLodOffset(ShadowMap_Less, vec3(i.uv, 0.5), 0.0, ivec2(0, 1));
     return vec4(w + h + levels, vw + vh + vd + vlevels, cw + ch + rw, lit) + row + vec4(n) + vec4(u);
 }

@@ -33,7 +33,7 @@ PSOut PS(VSOut i, bool front)
     PSOut o;
     vec4 a = texture(Albedo_Linear, i.uv) + textureLod(Albedo_Linear, i.uv, 0.0);
     float lit = textureLod(ShadowMap_Shadow, vec3(i.uv, 0.5), 0.0);
-    vec4 texel = texelFetch(Albedo, ivec3(i.pos.xy, 0).xy, ivec3(i.pos.xy, 0).z);
+    vec4 texel = texelFetch(Albedo, ivec2(i.pos.xy), 0);
     o.color = front ? a * vec4(lit) : texel;
     o.extra = vec4(i.id & 3u, Time, 0, 1);
     o.depth = i.pos.z;
