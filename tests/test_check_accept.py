@@ -639,6 +639,12 @@ TEXTURE_METHODS = [
     ("Texture2D t;", "t.GetDimensions(u, u)", "void"),
     ("Texture2D t;", "t.GetDimensions(0, u, u, u)", "void"),
     ("Texture3D t;", "t.GetDimensions(u, u, u)", "void"),
+    ("Texture2DMS<float4, 4> t;", "t.Load(i2, i)", "float4"),
+    ("Texture2DMS<float2, 4> t;", "t.Load(i2, i, int2(1, 0))", "float2"),
+    # resource indexing: the Load of the same texel (tests/test_resource_indexing.py)
+    ("Texture2D<int2> t;", "t[i2]", "int2"),
+    ("Texture3D<uint> t;", "t.mips[u][u3]", "uint"),
+    ("Texture2DMS<float, 2> t;", "t.sample[i][i2]", "float"),
 ]
 
 

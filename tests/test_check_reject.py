@@ -913,7 +913,7 @@ CASES = [
      '                                          ^~~~\n'),
     ('index_multisampled_array',
      'Texture2DMSArray<float4, 4> t; float4 f(uint3 p) { return t[p]; }',
-     "t.fx:1:59: error: 'Texture2DMSArray<float4, 4>' has no [] operator; read a sample as t.sample[sample][location] [bad-index]\n"
+     "t.fx:1:59: error: 'Texture2DMSArray<float4, 4>' has no [] operator; read it as t.sample[sample][location] [bad-index]\n"
      'Texture2DMSArray<float4, 4> t; float4 f(uint3 p) { return t[p]; }\n'
      '                                                          ^~~~\n'),
     ('index_dx9_texture',

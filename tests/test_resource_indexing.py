@@ -108,3 +108,12 @@ def test_es300_has_no_buffer_or_multisampled_textures():
         r = compile_source(text, "t.fx", "es300")
         assert not r.ok
         assert render_all(r.diags).startswith(expected)
+
+
+def test_a_field_named_mips_is_still_an_array():
+    """(`sample` is an interpolation modifier, no field name.)"""
+    r = check_ok("struct S { float mips[2][3]; };\n"
+                 "float f(S s) { s.mips[1][2] = 4; return s.mips[1][2] + s.mips[0][1]; }")
+    value = function(r, "f").body.stmts[-1].value
+    assert isinstance(value.left, ir.Index) and isinstance(value.left.base, ir.Index)
+    assert not [n for n in ir.walk(value) if isinstance(n, ir.MethodCall)]

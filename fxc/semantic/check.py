@@ -1086,19 +1086,18 @@ class Checker:
         words = f"a uint{shape.size if shape.size > 1 else ''} ({shape.components})"
         if location is None:
             self.error("bad-index", f"'{name}.{op}[{print_expr(first)}]' needs a second index, the texel's location, "
-                       f"{words}: {name}.{op}[{'mip' if op == 'mips' else 'sample'}][location]", e.span)
+                       f"{words}: {intrinsics.indexing_spelling(name, op)}", e.span)
             return None
         first_ir = self.expr(first) if first is not None else None
         where = self.expr(location)
         if where is None or (first is not None and first_ir is None):
             return None
         target = T.Scalar(Kind.UINT) if shape.size == 1 else T.Vector(Kind.UINT, shape.size)
-        hint = f"; another mip level is read as {name}.mips[mip][location]" \
+        hint = f"; another mip level is read as {intrinsics.indexing_spelling(name, 'mips')}" \
             if op == "[]" and "mips" in shape.operators else ""
         pos = self.resource_location(where, target, f"the location of {name}[...] is {words}", location.span, hint)
-        what = {"mips": "mip level", "sample": "sample index"}.get(op)
-        level = self.resource_location(first_ir, T.UINT, f"the {what} of {name}.{op}[...] is a uint",
-                                       first.span) if first is not None else ir.Const(T.INT, 0, span=e.span)
+        level = ir.Const(T.INT, 0, span=e.span) if first is None else self.resource_location(
+            first_ir, T.UINT, f"the {intrinsics.INDEXING_ACCESSORS[op][1]} of {name}.{op}[...] is a uint", first.span)
         if pos is None or level is None:
             return None
         if tex.dim in intrinsics.MULTISAMPLED:      # Load(location, sampleIndex)
@@ -1134,11 +1133,8 @@ class Checker:
                 return (f"'{tex}' cannot be indexed: fxc does not support {what} ({tex.kind}); "
                         "index a read-only texture (Texture2D, ...) or a Buffer")
             return f"'{tex}' cannot be indexed{'; ' + read if read else ''}"
-        have = [f"{name}[location]" if o == "[]" else f"{name}.{o}[{'mip' if o == 'mips' else 'sample'}][location]"
-                for o in shape.operators]
-        if op == "[]":
-            return f"'{tex}' has no [] operator; read a sample as {' or '.join(have)}"
-        return f"'{tex}' has no '.{op}'; read it as {' or '.join(have)}"
+        have = " or ".join(intrinsics.indexing_spelling(name, o) for o in shape.operators)
+        return f"'{tex}' has no {'[] operator' if op == '[]' else repr('.' + op)}; read it as {have}"
 
     def index(self, base: ir.Expr | None, e: A.Index) -> ir.Expr | None:
         index = self.expr(e.index)
@@ -1199,7 +1195,7 @@ class Checker:
         if shape is not None and e.name in shape.operators:
             name = _describe_object(base)
             self.error("bad-index", f"'{name}.{e.name}' is not a value: read a texel as "
-                       f"{name}.{e.name}[{'mip' if e.name == 'mips' else 'sample'}][location]", e.span)
+                       f"{intrinsics.indexing_spelling(name, e.name)}", e.span)
             return None
         self.error("no-member", f"'{bt}' has no member '{e.name}'", e.span)
         return None

@@ -299,7 +299,13 @@ RESOURCE_INDEXING: dict[str, ResourceIndexing] = {
     "Texture2DMS": ResourceIndexing("x, y", ("[]", "sample")),
     "Texture2DMSArray": ResourceIndexing("x, y, array slice", ("sample",)),
 }
-INDEXING_ACCESSORS = ("mips", "sample")   # the members that take the first of two indexes
+# the members that take the first of two indexes: what diagnostics call that index, short and long
+INDEXING_ACCESSORS = {"mips": ("mip", "mip level"), "sample": ("sample", "sample index")}
+
+
+def indexing_spelling(name: str, op: str) -> str:
+    """How an operator of texture `name` is written: `T[location]`, `T.mips[mip][location]`."""
+    return f"{name}[location]" if op == "[]" else f"{name}.{op}[{INDEXING_ACCESSORS[op][0]}][location]"
 
 
 def dimension_signatures(tex: T.Texture) -> list[Signature]:
