@@ -26,7 +26,7 @@ from ..semantic.values import componentwise
 from ..semantic.types import Kind
 from ..lower.interface import is_output_stream
 from ..lower.program import Access, StageProgram
-from . import helpers
+from . import gather, helpers
 from .dialects import Dialect
 from .names import glsl_name
 
@@ -92,10 +92,11 @@ OP_NAMES = {"+": "add", "-": "sub", "*": "mul", "/": "div", "%": "mod", "<": "lt
 class Unsupported(Exception):
     """A construct this back end cannot express; reported with its span."""
 
-    def __init__(self, message: str, span=None):
+    def __init__(self, message: str, span=None, *notes: Note):
         super().__init__(message)
         self.message = message
         self.span = span
+        self.notes = notes
 
 
 def _has_side_effects(e: ir.Expr) -> bool:
@@ -198,7 +199,7 @@ class Emitter:
             try:
                 return self.decl(t, name)
             except Unsupported as u:
-                raise Unsupported(u.message, u.span or span) from None
+                raise Unsupported(u.message, u.span or span, *u.notes) from None
         dims = ""
         while isinstance(t, T.Array):
             dims += f"[{t.size}]"
@@ -1062,6 +1063,8 @@ class Emitter:
         if name == "GetDimensions":
             return self.dimensions(e, s, b, a)
         if name == "Gather":
+            if self.d.texture_gather == "":
+                return self.gather_by_texels(e, s, b, rest)
             self.need(self.d.texture_gather, e, "textureGather")
             if len(rest) == 1:
                 return f"textureGather({s}, {rest[0]})"
@@ -1072,6 +1075,42 @@ class Emitter:
                                   f"does not have; write the offset as a literal", offset.span or e.span)
             return f"textureGatherOffset({s}, {rest[0]}, {rest[1]})"
         raise Unsupported(f"texture method '{name}' is not supported by the GLSL back end", e.span)
+
+    def gather_by_texels(self, e: ir.MethodCall, s: str, b, rest: list[str]) -> str:
+        """Gather without textureGather (fxc/backend/gather.py): texelFetch of the footprint's
+        four texels, the sampler's address modes written into the shader (its states, known
+        statically: a located error where they are not)."""
+        tex = e.obj.type
+        sampler = e.args[0].var if isinstance(e.args[0], ir.VarRef) else None
+        if tex.dim == "cube":
+            raise Unsupported(f"Gather on a TextureCube needs textureGather (GLSL ES 3.10), which {self.d.name} "
+                              f"does not have; fxc reads a 2D texture's footprint texel by texel, not a cube "
+                              f"face's", e.span)
+        if b is None or sampler is None or sampler.storage != "global" or not b.sampler:
+            raise Unsupported(f"Gather on {self.d.name} writes the sampler's address modes into the shader: "
+                              f"its sampler must be a sampler state of the effect, named in the call",
+                              e.args[0].span or e.span)
+        try:
+            modes, border = gather.addressing(b.states, sampler.type.is_dx10)
+        except gather.NotStatic as bad:
+            st = bad.state
+            raise Unsupported(f"Gather on {self.d.name} writes the sampler's address modes into the shader, and "
+                              f"{st.name} = {st.text} of sampler '{b.sampler}' is not a value fxc knows when it "
+                              f"writes it; set {st.name} to a constant", e.span,
+                              Note(f"{st.name} is set here", st.span)) from None
+        elem = T.kind_of(tex.element) if tex.element is not None else None
+        if border is not None and elem is not None and elem.is_int:
+            raise Unsupported(f"Gather on {self.d.name} with BORDER addressing on an integer texture "
+                              f"('{e.obj.var.name}'): Direct3D's border colour is a float4, which fxc does not "
+                              f"convert to the texture's integers; use another address mode", e.span)
+        sampler_t = self.sampler_type(b.glsl_type)
+        name, needed = gather.helpers(sampler_t, modes, border is not None)
+        for helper_name, code in needed:   # the address helpers once, the gather function per sampler type
+            self.helpers.setdefault(("gather", sampler_t if helper_name == name else "", helper_name), code)
+        args = [s, rest[0], rest[1] if len(rest) > 1 else "ivec2(0)"]
+        if border is not None:
+            args.append(f"vec4({', '.join(float_literal(c) for c in border)})")
+        return f"{name}({', '.join(args)})"
 
     def load(self, e: ir.MethodCall, s: str, a: list[str], off) -> str:
         """Load: texelFetch of the location's texel coordinates and its last component, the mip
@@ -1447,7 +1486,7 @@ def emit_stage(prog: StageProgram, dialect: Dialect, diags: Diagnostics) -> str 
         span = u.span or prog.entry.decl.span
         # a declaration every stage writes (a uniform, a struct) is refused once, not per stage
         if not any(d.code == "unsupported" and d.message == u.message and d.span == span for d in diags):
-            diags.error("unsupported", u.message, span)
+            diags.error("unsupported", u.message, span, *u.notes)
         return None
 
 

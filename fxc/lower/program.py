@@ -52,6 +52,7 @@ class SamplerBinding:
     binding: int = 0
     levels: bool = False      # GetDimensions asks for the texture's number of mip levels
     lod_bias: object = field(default=None, compare=False)  # the sampler's MipMapLodBias / MipLODBias state
+    states: tuple = field(default=(), compare=False)  # the sampler's states (es300's Gather reads its address modes)
 
 
 @dataclass(frozen=True)

@@ -51,6 +51,11 @@ def _lod_bias(effect: Effect, sampler: str | None):
     return next((s for s in p.states if s.name in ("MipMapLodBias", "MipLODBias")), None) if p else None
 
 
+def _states(effect: Effect, sampler: str | None) -> tuple:
+    p = effect.parameter(sampler) if sampler else None
+    return p.states if p else ()
+
+
 def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_name,
                      nodes=None) -> dict[tuple, SamplerBinding]:
     """nodes: a collect.BodyNodes, when the caller has walked the function bodies already."""
@@ -97,5 +102,6 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                 name = pair_name(f"{tvar.name}_{svar.name}") if svar else tvar.name
                 out[key] = SamplerBinding(name, f"{_prefix(n.obj.type)}sampler{dim}{shadow}",
                                           svar.name if svar else None, tvar.name, len(out), levels,
-                                          _lod_bias(effect, svar.name if svar else None))
+                                          _lod_bias(effect, svar.name if svar else None),
+                                          _states(effect, svar.name if svar else None))
     return out

@@ -69,12 +69,10 @@ float4 GetDimensionsOthers() : SV_Target { uint a, b, c, d, e, f; Volume.GetDime
 technique GetDimensionsOthers < float4 Expected = {444, 2, 2, 4}; > { pass { PS4(GetDimensionsOthers); } }
 
 float4 Gather() : SV_Target { return Grid.Gather(Point, float2(0.5, 0.5) * One); }
-technique Gather < string XFail_es300 = "fxc emits textureGather, which GLSL ES 3.00 lacks (ES 3.10)";
-    float4 Expected = {1, 2, 2, 1}; > { pass { SetVertexShader(CompileShader(vs_4_1, QuadVS4())); SetPixelShader(CompileShader(ps_4_1, Gather())); } }
+technique Gather < float4 Expected = {1, 2, 2, 1}; > { pass { SetVertexShader(CompileShader(vs_4_1, QuadVS4())); SetPixelShader(CompileShader(ps_4_1, Gather())); } }
 
 float4 GatherCorner() : SV_Target { return Grid.Gather(Point, float2(0.25, 0.25) * One, int2(1, 0)); }
-technique GatherCorner < string XFail_es300 = "fxc emits textureGather, which GLSL ES 3.00 lacks (ES 3.10)";
-    float4 Expected = {1, 2, 2, 1}; > { pass { PS5(GatherCorner); } }
+technique GatherCorner < float4 Expected = {1, 2, 2, 1}; > { pass { PS5(GatherCorner); } }
 
 float4 SampleCmp(float4 pos : SV_Position) : SV_Target { return float4(Shadow.SampleCmp(Less, float2(0.3, 0.6) * One, 0.5), Shadow.SampleCmp(Less, float2(0.3, 0.6) * One, 0.7), 0, 1); }
 technique SampleCmp < float4 Expected = {1, 0, 0, 1}; > { pass { PS4(SampleCmp); } }
