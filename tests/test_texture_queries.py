@@ -77,6 +77,62 @@ def test_a_variable_gather_offset_is_refused_where_glsl_wants_a_constant():
     assert "textureGatherOffset(Grid_P, uv, Off)" in r.passes[0].sources["ps"]
 
 
+def test_es300_gathers_texel_by_texel_with_a_variable_offset():
+    """es300 has no textureGather: the footprint's texels come from texelFetch, and the offset is
+    an argument like any other (the values: tests/conformance/textures/gather.fx)."""
+    src = GATHER + "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv, Off); }\n"
+    ps = compiled(src + technique("PS"), "es300")[0].passes[0].sources["ps"]
+    assert "return fxc_gather_clamp_clamp(Grid_P, uv, Off);" in ps   # a state object clamps by default
+    assert "vec4 fxc_gather_clamp_clamp(sampler2D s, vec2 uv, ivec2 offset)" in ps
+    assert "textureGather" not in ps and ps.count("texelFetch(s, ") == 4
+
+
+def _refused(src: str, target: str = "es300") -> str:
+    r = compile_source(src + technique("PS"), "t.fx", target)
+    assert not r.ok
+    return render_all(r.diags)
+
+
+def test_es300_refuses_gather_on_a_cube():
+    src = "TextureCube Env; SamplerState P;\nfloat4 PS(float3 d : TEXCOORD0) : SV_Target { return Env.Gather(P, d); }\n"
+    assert _refused(src) == (
+        "t.fx:2:54: error: Gather on a TextureCube needs textureGather (GLSL ES 3.10), which es300 does not have; "
+        "fxc reads a 2D texture's footprint texel by texel, not a cube face's [unsupported]\n"
+        "float4 PS(float3 d : TEXCOORD0) : SV_Target { return Env.Gather(P, d); }\n"
+        "                                                     ^~~~~~~~~~~~~~~~\n")
+
+
+def test_es300_gather_needs_address_modes_known_when_the_shader_is_written():
+    src = ("Texture2D Grid; int Mode = 1;\nSamplerState P { AddressU = WRAP; AddressV = <Mode>; };\n"
+           "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv); }\n")
+    text = _refused(src)
+    assert text.startswith(
+        "t.fx:3:55: error: Gather on es300 writes the sampler's address modes into the shader, and AddressV = "
+        "<Mode> of sampler 'P' is not a value fxc knows when it writes it; set AddressV to a constant [unsupported]\n"), text
+    assert "t.fx:2:35: note: AddressV is set here" in text, text
+    src = ("Texture2D Grid; float4 Colour;\nSamplerState P { AddressU = BORDER; BorderColor = <Colour>; };\n"
+           "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv); }\n")
+    assert "BorderColor = <Colour> of sampler 'P' is not a value fxc knows" in _refused(src)
+    compiled(src.replace("AddressU = BORDER", "AddressU = WRAP") + technique("PS"), "es300")  # not read: no border
+
+
+def test_es300_gather_needs_the_sampler_named_in_the_call():
+    src = ("Texture2D Grid; SamplerState P;\nfloat4 G(SamplerState s, float2 uv) { return Grid.Gather(s, uv); }\n"
+           "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return G(P, uv); }\n")
+    text = _refused(src)
+    assert text.startswith("t.fx:2:58: error: Gather on es300 writes the sampler's address modes into the shader: "
+                           "its sampler must be a sampler state of the effect, named in the call [unsupported]\n"), text
+
+
+def test_es300_refuses_a_border_on_an_integer_texture():
+    src = ("Texture2D<int4> Grid;\nSamplerState P { AddressU = BORDER; };\n"
+           "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Grid.Gather(P, uv); }\n")
+    assert _refused(src).startswith(
+        "t.fx:3:55: error: Gather on es300 with BORDER addressing on an integer texture ('Grid'): Direct3D's "
+        "border colour is a float4, which fxc does not convert to the texture's integers; use another address "
+        "mode [unsupported]\n")
+
+
 def test_es300_reads_a_1d_texture_as_a_2d_texture_of_height_1():
     src = ("Texture1D Row; SamplerState P;\n"
            "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Row.Sample(P, uv.x) + Row.Load(int2(1, 0)); }\n")

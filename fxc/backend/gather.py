@@ -85,7 +85,7 @@ def helpers(sampler_type: str, modes: tuple[str, str], border: bool) -> tuple[st
     params = f"{sampler_type} s, {'vec3' if array else 'vec2'} uv, ivec2 offset" + (", vec4 border" if border else "")
     lines = [f"{result} {name}({params})", "{",
              "    ivec2 size = textureSize(s, 0).xy;" if array else "    ivec2 size = textureSize(s, 0);",
-             "    ivec2 t0 = ivec2(floor(uv.xy * vec2(size) - 0.5)) + offset;",
+             f"    ivec2 t0 = ivec2(floor({'uv.xy' if array else 'uv'} * vec2(size) - 0.5)) + offset;",
              "    ivec2 t1 = t0 + 1;"]
     if array:
         lines.append("    int slice = clamp(int(roundEven(uv.z)), 0, textureSize(s, 0).z - 1);")
