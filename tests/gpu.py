@@ -11,7 +11,7 @@ import numpy as np
 from fxc.conformance.gl import (Draw, GlslProgram, Renderer, SpirvProgram, TextureBinding, desktop_context,
                                 gl, has_gl_spirv as _has_gl_spirv)
 
-__all__ = ["context", "link", "render_quad", "gl", "has_gl_spirv", "render_spirv"]
+__all__ = ["context", "link", "render_quad", "render_textured", "gl", "has_gl_spirv", "render_spirv"]
 
 context = desktop_context
 
@@ -43,6 +43,17 @@ def render_quad(vertex: str, fragment: str, size=(4, 4), uniforms=None, attribut
     program = GlslProgram(vertex, fragment, [(a, a[2:] if a.startswith("a_") else a) for a in names],
                           [(k, np.asarray(v, "f8")) for k, v in (uniforms or {}).items()])
     return _renderer().render_glsl(program, Draw(size=tuple(size), clear=(0.0, 0.0, 0.0, 0.0), z=0.0))["COLOR0"]
+
+
+def render_textured(vertex: str, fragment: str, attributes, textures, size=(4, 4), colors: int = 1) -> dict:
+    """Like render_quad, with the test's own textures: `attributes` (GLSL attribute, semantic)
+    pairs, `textures` (GLSL sampler uniform, unit, moderngl texture) triples sampled with the
+    texture's own parameters; returns every render target (COLOR0 .. COLORn-1)."""
+    link(vertex, fragment).release()
+    bound = [TextureBinding(unit, "", uniform=name, texture=tex) for name, unit, tex in textures]
+    program = GlslProgram(vertex, fragment, list(attributes), [])
+    return _renderer().render_glsl(program, Draw(size=tuple(size), clear=(0.0, 0.0, 0.0, 0.0), colors=colors,
+                                                 textures=bound, z=0.0))
 
 
 def has_gl_spirv() -> bool:
