@@ -17,7 +17,7 @@ class Dialect:
     # how to get a feature: None built in, an extension's name, or "" not available
     bit_builtins: bool = False      # bitCount & co and frexp are built in (else fxc's own helpers)
     packing: str | None = None      # packHalf2x16 / unpackHalf2x16
-    texture_gather: str | None = None
+    texture_gather: str | None = None  # "": Gather reads its four texels one by one (gather.py)
     gather_dynamic_offset: bool = False  # textureGatherOffset takes a non-constant offset (GLSL 4.00)
     texture_query_levels: bool = False  # textureQueryLevels (GLSL 4.30); else a uniform per texture
     texture_samples: bool = False   # textureSamples (GLSL 4.50)
