@@ -1082,8 +1082,8 @@ class Emitter:
         statically: a located error where they are not)."""
         tex = e.obj.type
         sampler = e.args[0].var if isinstance(e.args[0], ir.VarRef) else None
-        if tex.dim == "cube":
-            raise Unsupported(f"Gather on a TextureCube needs textureGather (GLSL ES 3.10), which {self.d.name} "
+        if tex.dim in ("cube", "cubearray"):
+            raise Unsupported(f"Gather on a {tex.kind} needs textureGather (GLSL ES 3.10), which {self.d.name} "
                               f"does not have; fxc reads a 2D texture's footprint texel by texel, not a cube "
                               f"face's", e.span)
         if b is None or sampler is None or sampler.storage != "global" or not b.sampler:
