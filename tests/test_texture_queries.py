@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import pytest
 
+from fxc.backend import spirv
 from fxc.diagnostics import render_all
 from fxc.pipeline import compile_source
 
@@ -194,3 +195,31 @@ def test_desktop_gl_leaves_the_lod_bias_to_the_sampler():
     assert r.ok and not r.diags.items, render_all(r.diags)
     ps = r.passes[0].sources["ps"]
     assert "texture(Biased, uv)" in ps and "textureGrad(Biased, uv, dFdx(uv), dFdy(uv))" in ps
+
+
+CUBE_ARRAY = """TextureCubeArray Sky; SamplerState S;
+float4 VS(float4 p : POSITION, inout float3 d : TEXCOORD0) : SV_Position { return p; }
+float4 PS(float3 d : TEXCOORD0) : SV_Target { return Sky.Sample(S, float4(d, 2)); }
+technique11 T { pass P { SetVertexShader(CompileShader(vs_4_1, VS())); SetPixelShader(CompileShader(ps_4_1, PS())); } }
+"""
+
+
+@pytest.mark.parametrize("target, extension", [("glsl330", "#extension GL_ARB_texture_cube_map_array : require"),
+                                               ("glsl450", None)])
+def test_cube_map_arrays_where_glsl_has_them(target, extension):
+    """samplerCubeArray is GLSL 4.00's: GLSL 3.30 reads it through GL_ARB_texture_cube_map_array."""
+    r = compile_source(CUBE_ARRAY, "t.fx", target)
+    assert r.ok, render_all(r.diags)
+    ps = r.passes[0].sources["ps"]
+    assert "samplerCubeArray" in ps and (extension is None) == ("#extension" not in ps)
+    if extension:
+        assert ps.splitlines()[1] == extension
+    ok, log = spirv.check_glsl(ps, "ps")
+    assert ok, log
+
+
+def test_es300_has_no_cube_map_arrays():
+    r = compile_source(CUBE_ARRAY, "t.fx", "es300")
+    assert render_all(r.diags).startswith(
+        "t.fx:3:54: error: 'Sample' needs samplerCubeArray ('Sky' is a TextureCubeArray: OpenGL ES 3.20, GLSL 4.00 "
+        "or GL_ARB_texture_cube_map_array), which es300 does not have [unsupported]\n")

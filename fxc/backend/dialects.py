@@ -25,6 +25,7 @@ class Dialect:
     texture_1d: bool = True         # sampler1D exists (else 1D textures are 2D textures of height 1)
     texture_buffer: bool = True     # samplerBuffer (Buffer<T>; OpenGL ES from 3.20)
     texture_multisample: bool = True  # sampler2DMS / sampler2DMSArray (OpenGL ES from 3.10 / 3.20)
+    texture_cube_array: str | None = None  # samplerCubeArray (GLSL 4.00; OpenGL ES from 3.20)
     derivative_control: bool = False  # dFdxCoarse / dFdxFine
     mix_select_any: bool = False    # mix(x, y, bvec) for int and bool vectors
     geometry_shaders: bool = True   # es300 has none
@@ -38,10 +39,11 @@ class Dialect:
 DIALECTS = {
     "glsl330": Dialect("glsl330", "#version 330 core",
                        packing="GL_ARB_shading_language_packing", texture_gather="GL_ARB_texture_gather",
+                       texture_cube_array="GL_ARB_texture_cube_map_array",
                        gs_invocations=""),
     "es300": Dialect("es300", "#version 300 es", es=True, texture_gather="", sampler_lod_bias=False,
                      texture_1d=False, geometry_shaders=False, gs_invocations="", texture_buffer=False,
-                     texture_multisample=False),
+                     texture_multisample=False, texture_cube_array=""),
     "glsl450": Dialect("glsl450", "#version 450", doubles=True, bit_builtins=True, scalar_swizzle=True, uniform_block=True,
                        explicit_bindings=True, gather_dynamic_offset=True, texture_query_levels=True, texture_samples=True,
                        derivative_control=True,

@@ -1028,6 +1028,9 @@ class Emitter:
         if obj_t.dim in intrinsics.MULTISAMPLED and not self.d.texture_multisample:
             raise Unsupported(f"{self.d.name} has no multisampled textures ('{tvar.name}' is a {obj_t.kind}): "
                               f"sampler2DMS needs OpenGL ES 3.10; compile for glsl330 or glsl450", e.span)
+        if obj_t.dim == "cubearray":
+            self.need(self.d.texture_cube_array, e, f"samplerCubeArray ('{tvar.name}' is a {obj_t.kind}: OpenGL ES "
+                      "3.20, GLSL 4.00 or GL_ARB_texture_cube_map_array)")
         how = {"Sample": "implicit", "SampleCmp": "implicit", "SampleBias": "bias", "SampleLevel": "lod",
                "SampleGrad": "grad"}.get(name)
         bias = self.lod_bias(b, e, how) if how else None
