@@ -72,8 +72,16 @@ class TypeRef(Node):
 
 @_node
 class StructDef(Node):
+    """`struct S { fields; methods }`, `class C : I { ... }` or `interface I { prototypes }`.
+
+    `kind` is the keyword; `bases` the names after `:`; `methods` the member functions (HLSL lets
+    structs have them too), kept apart from the fields, which is all later stages look at."""
+
     name: str | None
     members: tuple["VarDecl", ...]
+    kind: str = "struct"
+    bases: tuple[str, ...] = ()
+    methods: tuple["Function", ...] = ()
 
 
 # --------------------------------------------------------------------------- expressions

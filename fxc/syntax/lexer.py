@@ -170,7 +170,7 @@ class Lexer:
                     ttype = "TYPE_ID"
                 else:
                     ttype = "IDENT"
-                if ttype == "STRUCT" and i + 1 < n and pp[i + 1].kind == T.IDENT:
+                if ttype in ("STRUCT", "CLASS", "INTERFACE") and i + 1 < n and pp[i + 1].kind == T.IDENT:
                     self.scopes[-1].add(pp[i + 1].text)
                 elif ttype == "TYPEDEF":
                     end, names = self._typedef_names(i)

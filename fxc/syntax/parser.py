@@ -149,8 +149,19 @@ class _Builder:
         text = str(c[0])
         return A.FloatLit(float_value(text), text, span=s)
 
-    def struct_def(self, s, c):
-        return A.StructDef(c[0], tuple(c[1:]), span=s)
+    def struct_def(self, s, c, kind="struct"):
+        name, bases, *members = c
+        return A.StructDef(name, tuple(m for m in members if isinstance(m, A.VarDecl)), kind,
+                           _opt(bases), tuple(m for m in members if isinstance(m, A.Function)), span=s)
+
+    def class_def(self, s, c):
+        return self.struct_def(s, c, "class")
+
+    def interface_def(self, s, c):
+        return self.struct_def(s, c, "interface")
+
+    def struct_bases(self, s, c):
+        return tuple(c)
 
     def any_ident(self, s, c):
         return str(c[0])
@@ -391,6 +402,9 @@ class _Builder:
 
     def false_lit(self, s, c):
         return A.BoolLit(False, span=s)
+
+    def this(self, s, c):
+        return A.Name("this", span=s)
 
     def constructor(self, s, c):
         return A.Constructor(c[0], _opt(c[1]), span=s)
@@ -681,9 +695,9 @@ class _Rejected(Exception):
 
 # Groups of terminals that a message names with one phrase.  Punctuation is given by its text
 # (the grammar names operator terminals itself), keywords by terminal name.
-_EXPR_START = {"IDENT", "INT", "FLOAT", "STRING", "TRUE", "FALSE", "COMPILE", "SAMPLER_STATE",
+_EXPR_START = {"IDENT", "INT", "FLOAT", "STRING", "TRUE", "FALSE", "THIS", "COMPILE", "SAMPLER_STATE",
                "ASM_BLOCK", "(", "-", "+", "!", "~", "++", "--"}
-_TYPE_START = {"TYPE", "TYPE_ID", "STRUCT"}
+_TYPE_START = {"TYPE", "TYPE_ID", "STRUCT", "CLASS", "INTERFACE"}
 _MODIFIERS = {"STATIC", "UNIFORM", "EXTERN", "SHARED", "CONST", "VOLATILE", "ROW_MAJOR",
               "COLUMN_MAJOR", "PRECISE", "GROUPSHARED", "INLINE", "EXPORT", "IN", "OUT", "INOUT",
               "NOINTERPOLATION", "LINEAR", "CENTROID", "NOPERSPECTIVE", "SAMPLE", "POINT", "LINE",

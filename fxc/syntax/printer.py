@@ -187,7 +187,13 @@ class Printer:
         members = []
         for m in s.members:
             members.append((yield self.var_decl(m)))
-        head = f"struct {s.name}" if s.name else "struct"
+        for f in s.methods:  # printed into lines of their own, then joined into the struct's text
+            saved_lines, saved_depth = self.lines, self.depth
+            self.lines, self.depth = [], 1
+            yield self.function(f)
+            members.append("\n" + "\n".join(self.lines) + "\n")
+            self.lines, self.depth = saved_lines, saved_depth
+        head = s.kind + (f" {s.name}" if s.name else "") + (f" : {', '.join(s.bases)}" if s.bases else "")
         return f"{head} {{ {' '.join(members)} }}" if members else f"{head} {{ }}"
 
     def dims(self, dims) -> Gen:
@@ -282,6 +288,20 @@ class Printer:
             parts.append(f"[{a.name}({(yield self.args(a.args))})] " if a.args else f"[{a.name}] ")
         return "".join(parts)
 
+    def function(self, d: A.Function) -> Gen:
+        attrs = yield self.attributes(d.attributes)
+        ret = yield self.type(d.return_type)
+        params = []
+        for p in d.params:
+            params.append((yield self.param(p)))
+        head = (f"{attrs}{self.mods(d.modifiers)}{ret} "
+                f"{d.name}({', '.join(params)}){self.bindings(d.bindings)}")
+        if d.body is None:
+            self.line(head + ";")
+        else:
+            self.line(head)
+            yield self.stmt(d.body)
+
     # ------------------------------------------------------------------ top level
 
     def unit(self, tu: A.TranslationUnit) -> Gen:
@@ -297,18 +317,7 @@ class Printer:
         elif isinstance(d, A.Typedef):
             self.line((yield self.typedef(d)))
         elif isinstance(d, A.Function):
-            attrs = yield self.attributes(d.attributes)
-            ret = yield self.type(d.return_type)
-            params = []
-            for p in d.params:
-                params.append((yield self.param(p)))
-            head = (f"{attrs}{self.mods(d.modifiers)}{ret} "
-                    f"{d.name}({', '.join(params)}){self.bindings(d.bindings)}")
-            if d.body is None:
-                self.line(head + ";")
-            else:
-                self.line(head)
-                yield self.stmt(d.body)
+            yield self.function(d)
         elif isinstance(d, A.CBuffer):
             self.line(f"{d.kind} {d.name}{self.bindings(d.bindings)}")
             self.line("{")
