@@ -116,7 +116,7 @@ CASES = [
     ('struct S { float a : ; };',
      "t.fx:1:22: error: unexpected ';', expected a type, 'packoffset', 'register' or an identifier [syntax]\nstruct S { float a : ; };\n                     ^\n"),
     ('struct S { float a float b; };',
-     "t.fx:1:20: error: unexpected type name 'float', expected one of ',', ':', ';', '<', ... [syntax]\nstruct S { float a float b; };\n                   ^~~~~\n"),
+     "t.fx:1:20: error: unexpected type name 'float', expected one of an operator, ',', ':', ';', ... [syntax]\nstruct S { float a float b; };\n                   ^~~~~\n"),
     ('struct { float a; };x',
      "t.fx:1:21: error: unexpected identifier 'x', expected a declaration or a technique [syntax]\nstruct { float a; };x\n                    ^\n"),
     ('cbuffer C { float a }',
