@@ -76,6 +76,9 @@ class ShaderBinding:
     entry: str                     # the HLSL function
     args: tuple[Value, ...]        # the bound `uniform` parameters: folded, Ref to a parameter, or Preshader
     span: Span | None = field(default=None, compare=False, repr=False)
+    # (interface instance, class instance) for each interface instance the shader calls through,
+    # from BindInterfaces or the instance's initial value: fxc links them statically
+    interfaces: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)

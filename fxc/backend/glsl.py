@@ -722,6 +722,10 @@ class Emitter:
     def e_IntrinsicCall(self, e: ir.IntrinsicCall):
         return self.intrinsic(e.name, e.args, e), PRIMARY
 
+    def e_InterfaceCall(self, e: ir.InterfaceCall):
+        raise Unsupported(f"'{e.obj.var.name}.{e.name}' calls through an interface instance that no class "
+                          "instance is bound to; fxc links interfaces in a pass (BindInterfaces)", e.span)
+
     def e_MethodCall(self, e: ir.MethodCall):
         return self.method(e), PRIMARY
 

@@ -1,6 +1,7 @@
 """Lowering: the typed IR of an effect to one StageProgram per shader of a pass.
 
 The passes, in order:
+    0. interfaces  calls through interface instances to the methods of the bound classes
     1. specialise  bind the entry point's uniform parameters to the `compile` arguments
     2. collect     the functions, globals and struct types the stage reaches
     3. samplers    combined samplers for DX9 samplers and DX10 texture/sampler pairs
@@ -19,6 +20,7 @@ from ..semantic import ir
 from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
 from .fixed_function import FixedVertexShader
 from .interface import pixel_interface, vertex_interface
+from .interfaces import link_interfaces
 from .program import StageProgram
 from .samplers import collect_samplers
 from .specialise import specialise
@@ -40,6 +42,8 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
                 vs_outputs: dict | None = None, p: Pass | None = None,
                 nodes: BodyNodes | None = None) -> StageProgram:
     nodes = nodes if nodes is not None else BodyNodes()  # each body walked once
+    if binding.interfaces:
+        module = link_interfaces(module, binding)
     globals_by_name = module.globals_by_name
     entry = specialise(module, binding, globals_by_name)
     functions = reachable_functions(module, entry, nodes)

@@ -40,6 +40,31 @@ class FunctionGroup:
     decls: list[ir.FunctionDecl] = field(default_factory=list)
     bodies: dict[int, ir.Block] = field(default_factory=dict)   # decl uid -> body
     defaults: dict[int, tuple] = field(default_factory=dict)    # decl uid -> default args (ir or None)
+    owner: "ClassInfo | None" = None                            # the struct or class of a method
+
+
+@dataclass
+class ClassInfo:
+    """A struct or class with member functions.  A method is an ordinary function whose first
+    parameter is the object, `this` (`in`, or `inout` when the method writes a field; none when
+    the type has no fields); a call `obj.M(x)` is a call `C_M(obj, x)`."""
+
+    type: T.Struct
+    kind: str                                  # struct | class
+    scope: "Scope"                             # the fields (as _Member) over the globals
+    methods: dict[str, FunctionGroup] = field(default_factory=dict)
+    interfaces: tuple[T.Interface, ...] = ()
+
+    @property
+    def has_this(self) -> bool:
+        return bool(self.type.fields)
+
+
+class _Member:
+    """A field named without `this.` inside a method: reads as `this.field`."""
+
+    def __init__(self, f: T.Field):
+        self.field = f
 
 
 class Scope:
@@ -83,6 +108,9 @@ class Checker:
         self.functions: dict[str, FunctionGroup] = {}
         self.function_order: list[tuple[FunctionGroup, ir.FunctionDecl]] = []
         self.structs: list[T.Struct] = []
+        self.classes: dict[int, ClassInfo] = {}                    # struct uid -> its methods
+        self.interfaces: dict[int, dict[str, FunctionGroup]] = {}   # interface uid -> prototypes by name
+        self.interface_defaults: dict[int, ir.Variable] = {}       # interface instance uid -> its class instance
         self.techniques: list[A.Technique] = []
         self.global_decls: dict[int, A.Declarator] = {}  # variable uid -> its declarator
         self.row_major_default = False
@@ -264,15 +292,17 @@ class Checker:
             self.error("not-constant", f"{what} must be a constant expression", e.span)
             return None
 
-    def struct_def(self, s: A.StructDef, scope: Scope) -> T.Struct | None:
+    def struct_def(self, s: A.StructDef, scope: Scope) -> T.Struct | T.Interface | None:
+        if s.kind == "interface":
+            return self.interface_def(s, scope)
         fields: list[T.Field] = []
         names: set[str] = set()
         for m in s.members:
             base = self.resolve_type(m.type, scope)
             if base is None:
                 continue
-            if isinstance(base, (T.Sampler, T.Object)):
-                self.error("bad-member", f"a struct cannot hold '{base}'", m.type.span)
+            if isinstance(base, (T.Sampler, T.Object, T.Interface)):
+                self.error("bad-member", f"a {s.kind} cannot hold '{base}'", m.type.span)
                 continue
             for dec in m.declarators:
                 if dec.name in names:
@@ -292,7 +322,146 @@ class Checker:
                 self.error("redefinition", f"type '{s.name}' is already defined", s.span)
             scope.types[s.name] = st
         self.structs.append(st)
+        if s.kind == "class" or s.methods or s.bases:
+            self.class_members(s, st, scope)
         return st
+
+    def class_members(self, s: A.StructDef, st: T.Struct, scope: Scope) -> None:
+        """The methods of a struct or class, and the interfaces a class implements."""
+        if scope is not self.globals:
+            self.error("unsupported", f"a {s.kind} with member functions or interfaces must be declared at global "
+                       f"scope, not inside a function", s.span)
+            return
+        interfaces = []
+        for b in s.bases:
+            t = scope.lookup_type(b)
+            if s.kind == "struct":
+                self.error("bad-base", f"struct '{s.name}' cannot derive from '{b}': declare it as a class to "
+                           "implement an interface", s.span)
+            elif isinstance(t, T.Interface):
+                interfaces.append(t)
+            elif isinstance(t, T.Struct) and t.uid in self.classes:
+                self.error("unsupported", f"class '{s.name}' derives from class '{b}': fxc does not support class "
+                           "inheritance; derive from interfaces only", s.span)
+            elif t is None:
+                self.error("unknown-type", f"unknown type '{b}'", s.span)
+            else:
+                self.error("bad-base", f"class '{s.name}' can derive only from interfaces and classes, not '{b}'",
+                           s.span)
+        info = ClassInfo(st, s.kind, Scope(self.globals), interfaces=tuple(interfaces))
+        for f in st.fields:
+            info.scope.values[f.name] = _Member(f)
+        self.classes[st.uid] = info
+        for m in s.methods:  # every signature first: a method may call one declared after it
+            self.function(replace(m, body=None), info)
+        for m in s.methods:
+            if m.body is None:
+                self.error("unsupported", f"method '{m.name}' of {s.kind} '{s.name}' has no body: fxc takes "
+                           f"methods defined inside their {s.kind}", m.span)
+            else:
+                self.function(m, info)
+        if info.has_this:
+            self.this_directions(info)
+        for it in interfaces:
+            for name, protos in self.interfaces.get(it.uid, {}).items():
+                for proto in protos.decls:
+                    if self.implementation(info, proto) is None:
+                        self.error("missing-method", f"class '{s.name}' does not implement '{proto.signature()}' "
+                                   f"of interface '{it.name}'", s.span,
+                                   Note("the interface declares it here", proto.span))
+
+    def implementation(self, info: ClassInfo, proto: ir.FunctionDecl) -> ir.FunctionDecl | None:
+        """The method of the class with the interface prototype's name and signature."""
+        group = info.methods.get(proto.name)
+        skip = 1 if info.has_this else 0
+        for d in group.decls if group else ():
+            if d.return_type == proto.return_type and \
+                    [(p.type, p.direction) for p in d.params[skip:]] == [(p.type, p.direction) for p in proto.params]:
+                return d
+        return None
+
+    def this_directions(self, info: ClassInfo) -> None:
+        """`this` is `inout` in the methods that write a field (directly or through another method),
+        `in` in the others, so a method that only reads may be called on an effect parameter."""
+        decls = {d.uid: (g, d) for g in info.methods.values() for d in g.decls if d.uid in g.bodies}
+        writes: set[int] = set()
+        calls: dict[int, set[int]] = {}
+        for uid, (g, d) in decls.items():
+            this = d.params[0].uid
+            for n in ir.walk(g.bodies[uid]):
+                if isinstance(n, (ir.Assign, ir.IncDec)) and _root_uid(n.target) == this:
+                    writes.add(uid)
+                elif isinstance(n, ir.Call):
+                    for a, p in zip(n.args, n.func.params):
+                        if _root_uid(a) == this and (p.direction != "in" or n.func.uid in decls):
+                            if p.direction != "in":
+                                writes.add(uid)
+                            else:
+                                calls.setdefault(uid, set()).add(n.func.uid)
+                elif isinstance(n, (ir.IntrinsicCall, ir.MethodCall)) and n.resolved is not None:
+                    if any(_root_uid(a) == this and dd != "in" for a, dd in zip(n.args, n.resolved.directions)):
+                        writes.add(uid)
+        changed = True
+        while changed:
+            changed = False
+            for uid, callees in calls.items():
+                if uid not in writes and callees & writes:
+                    writes.add(uid)
+                    changed = True
+        if not writes:
+            return
+        new = {}
+        for uid in writes:
+            g, d = decls[uid]
+            new[uid] = replace(d, params=(replace(d.params[0], direction="inout"), *d.params[1:]))
+
+        def retarget(e):
+            if isinstance(e, ir.Call) and e.func.uid in new:
+                return replace(e, func=new[e.func.uid])
+            if isinstance(e, ir.VarRef) and e.var.direction == "in" and e.var.name == "this":
+                for d in new.values():
+                    if d.params[0].uid == e.var.uid:
+                        return replace(e, var=d.params[0])
+            return None
+
+        for uid, (g, d) in decls.items():
+            g.bodies[uid] = ir.transform(g.bodies[uid], retarget)
+            if uid in new:
+                g.decls[g.decls.index(d)] = new[uid]
+        self.function_order = [(g, new.get(d.uid, d)) for g, d in self.function_order]
+
+    def interface_def(self, s: A.StructDef, scope: Scope) -> T.Interface | None:
+        """`interface I { prototypes };`: methods only, which classes deriving from it define."""
+        it = T.Interface(s.name or "", next(_uid))
+        if s.name in scope.types:
+            self.error("redefinition", f"type '{s.name}' is already defined", s.span)
+        scope.types[s.name] = it
+        if scope is not self.globals:
+            self.error("unsupported", "an interface must be declared at global scope, not inside a function", s.span)
+            return None
+        for m in s.members:
+            self.error("bad-member", f"interface '{s.name}' cannot hold variables: an interface declares only "
+                       "methods; the classes that implement it hold the data", m.span)
+        for b in s.bases:
+            self.error("bad-base", f"interface '{s.name}' cannot derive from '{b}'", s.span)
+        protos: dict[str, FunctionGroup] = {}
+        for f in s.methods:
+            if f.body is not None:
+                self.error("bad-member", f"interface method '{f.name}' cannot have a body: an interface declares "
+                           "methods and the classes that implement it define them", f.body.span)
+            ret = self.resolve_type(f.return_type, self.globals)
+            params = self.params(f, Scope(self.globals))
+            if ret is None or params is None:
+                continue
+            group = protos.setdefault(f.name, FunctionGroup(f.name))
+            decl = ir.FunctionDecl(f.name, ret, tuple(p for p, _ in params), None, next(_uid), span=f.span)
+            if any([p.type for p in d.params] == [p.type for p in decl.params] for d in group.decls):
+                self.error("redefinition", f"interface '{s.name}' declares '{decl.signature()}' twice", f.span)
+                continue
+            group.decls.append(decl)
+            group.defaults[decl.uid] = tuple(dflt for _, dflt in params)
+        self.interfaces[it.uid] = protos
+        return it
 
     def typedef(self, d: A.Typedef, scope: Scope) -> None:
         base = self.resolve_type(d.type, scope)
@@ -324,8 +493,15 @@ class Checker:
         if t == T.VOID:
             self.error("bad-type", f"variable '{dec.name}' cannot be void", dec.span)
             t = None
+        if isinstance(t, T.Array) and isinstance(t.element, T.Interface):
+            self.error("unsupported", f"arrays of interface instances ('{dec.name}') are not supported; declare one "
+                       "instance per binding", dec.span)
+            t = None
         if t is None:
             self.unusable.add(dec.name)
+            return
+        if isinstance(t, T.Interface):
+            self.interface_instance(t, dec)
             return
         storage = self.storage_of(modifiers, dec.init is not None)
         row_major = "row_major" in modifiers or ("column_major" not in modifiers and self.row_major_default)
@@ -356,6 +532,42 @@ class Checker:
         self.globals.values[dec.name] = var
         self.global_decls[var.uid] = dec
         self.global_list.append(ir.Global(var, init, value))
+
+    def interface_instance(self, t: T.Interface, dec: A.Declarator) -> None:
+        """`ILight g_light;` (bound by BindInterfaces in a pass) or `ILight g_light = g_sun;` (a
+        global class instance whose class implements the interface)."""
+        if self.globals.lookup(dec.name) is not None:
+            self.error("redefinition", f"'{dec.name}' is already defined", dec.span)
+            return
+        var = ir.Variable(dec.name, t, "interface", next(_uid), span=dec.span)
+        if dec.init is not None:
+            inst = self.class_instance(dec.init, t)
+            if inst is None:
+                self.unusable.add(dec.name)
+                return
+            self.interface_defaults[var.uid] = inst
+        self.globals.values[dec.name] = var
+        self.global_decls[var.uid] = dec
+        self.global_list.append(ir.Global(var, None))
+
+    def class_instance(self, e: A.Expr, it: T.Interface) -> ir.Variable | None:
+        """The global class instance e names, whose class implements interface it (an interface
+        instance with an initial value stands for its class instance); None after an error."""
+        sym = self.globals.lookup(e.id) if isinstance(e, A.Name) else None
+        if isinstance(sym, ir.Variable) and sym.storage == "interface" and sym.type == it \
+                and sym.uid in self.interface_defaults:
+            return self.interface_defaults[sym.uid]
+        if not isinstance(sym, ir.Variable) or not isinstance(sym.type, T.Struct) or \
+                sym.type.uid not in self.classes:
+            self.error("bad-interface", f"an instance of interface '{it}' takes a global class instance by name",
+                       e.span)
+            return None
+        info = self.classes[sym.type.uid]
+        if it not in info.interfaces:
+            self.error("bad-interface", f"'{sym.name}' is a '{sym.type}', which does not implement interface "
+                       f"'{it}'", e.span)
+            return None
+        return sym
 
     # ------------------------------------------------------------------ initialisers
 
@@ -418,28 +630,56 @@ class Checker:
 
     # ------------------------------------------------------------------ functions
 
-    def function(self, f: A.Function) -> None:
+    def function(self, f: A.Function, owner: ClassInfo | None = None) -> None:
+        """A function, or with owner a method of that struct or class (its first parameter is
+        `this` when the type has fields; its scope sees the fields)."""
         ret = self.resolve_type(f.return_type, self.globals)
         if ret is None:
             return
         if isinstance(ret, T.Array):
             self.error("bad-type", "functions cannot return arrays", f.return_type.span)
             return
-        group = self.globals.lookup(f.name)
-        if group is not None and not isinstance(group, FunctionGroup):
-            self.error("redefinition", f"'{f.name}' is already defined as a variable", f.span,
-                       Note("the variable is declared here", group.span))
+        if isinstance(ret, T.Interface):
+            self.error("unsupported", "functions cannot return interface instances", f.return_type.span)
             return
-        if f.name in intrinsics.TABLE:
-            self.error("redefinition", f"'{f.name}' is an intrinsic function and cannot be redefined", f.span)
+        if owner is not None:
+            group = owner.methods.get(f.name)
+            if group is None:
+                group = owner.methods[f.name] = FunctionGroup(f.name, owner=owner)
+                owner.scope.values.setdefault(f.name, group)
+        else:
+            group = self.globals.lookup(f.name)
+            if group is not None and not isinstance(group, FunctionGroup):
+                self.error("redefinition", f"'{f.name}' is already defined as a variable", f.span,
+                           Note("the variable is declared here", group.span))
+                return
+            if f.name in intrinsics.TABLE:
+                self.error("redefinition", f"'{f.name}' is an intrinsic function and cannot be redefined", f.span)
+                return
+            if group is None:
+                group = FunctionGroup(f.name)
+                self.globals.values[f.name] = group
+                self.functions[f.name] = group
+        scope = Scope(self.globals if owner is None else owner.scope)
+        checked = self.params(f, scope)
+        if checked is None:
             return
-        if group is None:
-            group = FunctionGroup(f.name)
-            self.globals.values[f.name] = group
-            self.functions[f.name] = group
-        scope = Scope(self.globals)
-        params: list[ir.Variable] = []
-        defaults: list = []
+        params = [p for p, _ in checked]
+        defaults = [d for _, d in checked]
+        if owner is not None and owner.has_this:
+            this = ir.Variable("this", owner.type, "param", next(_uid), span=f.span)
+            scope.values["this"] = this
+            params.insert(0, this)
+            defaults.insert(0, None)
+        attrs = tuple((a.name, tuple(self._attr_value(x) for x in a.args)) for a in f.attributes)
+        name = f.name if owner is None else f"{owner.type.name}_{f.name}"
+        decl = ir.FunctionDecl(name, ret, tuple(params), _semantic(f.bindings), next(_uid), attrs, span=f.span)
+        self.function_decl(f, group, decl, ret, defaults, scope)
+
+    def params(self, f: A.Function, scope: Scope) -> list[tuple[ir.Variable, object]] | None:
+        """The parameters of f with their default values (None for none), entered into scope;
+        None after reporting what is wrong with one."""
+        out: list[tuple[ir.Variable, object]] = []
         ok = True
         for p in f.params:
             pt = self.resolve_type(p.type, self.globals)
@@ -452,6 +692,12 @@ class Checker:
                     self.error("bad-type", f"parameter '{p.name}' cannot be void", p.span)
                 ok = False
                 continue
+            if isinstance(pt, T.Interface) or isinstance(pt, T.Array) and isinstance(pt.element, T.Interface):
+                self.error("unsupported", f"interface parameter '{p.name}': fxc binds interfaces only through global "
+                           f"interface instances; declare '{pt} g_{p.name};' and bind it with BindInterfaces in the "
+                           "pass", p.span)
+                ok = False
+                continue
             direction = "inout" if "inout" in p.modifiers or ("in" in p.modifiers and "out" in p.modifiers) \
                 else "out" if "out" in p.modifiers else "in"
             if p.name in scope.values:
@@ -461,20 +707,21 @@ class Checker:
             var = ir.Variable(p.name, pt, "param", next(_uid), p.modifiers, _semantic(p.bindings), direction,
                               row_major="row_major" in p.modifiers, span=p.span)
             scope.values[p.name] = var
-            params.append(var)
             dflt = None
             if p.default is not None:
                 saved, self.scope = self.scope, self.globals
                 dflt = self.initializer(p.default, pt)
                 self.scope = saved
-            elif defaults and defaults[-1] is not None:
+            elif out and out[-1][1] is not None:
                 self.error("default-args", f"parameter '{p.name}' needs a default value: the parameters before it have one",
                            p.span)
-            defaults.append(dflt)
-        if not ok:
-            return
-        attrs = tuple((a.name, tuple(self._attr_value(x) for x in a.args)) for a in f.attributes)
-        decl = ir.FunctionDecl(f.name, ret, tuple(params), _semantic(f.bindings), next(_uid), attrs, span=f.span)
+            out.append((var, dflt))
+        return out if ok else None
+
+    def function_decl(self, f: A.Function, group: FunctionGroup, decl: ir.FunctionDecl, ret: T.Type,
+                      defaults: list, scope: Scope) -> None:
+        """Enters decl into its group (merging it with an earlier prototype) and checks the body."""
+        params = decl.params
         existing = next((d for d in group.decls if [p.type for p in d.params] == [p.type for p in params]), None)
         if existing is not None:
             if existing.return_type != ret:
@@ -607,6 +854,10 @@ class Checker:
             return None
         if isinstance(t, (T.Texture, T.Sampler)) or isinstance(t, T.Object):
             self.error("bad-local", f"'{t}' variables must be global", dec.span)
+            return None
+        if isinstance(t, T.Interface) or isinstance(t, T.Array) and isinstance(t.element, T.Interface):
+            self.error("unsupported", f"local interface variable '{dec.name}': fxc binds interfaces only through "
+                       "global interface instances", dec.span)
             return None
         if dec.annotations is not None:
             self.error("bad-local", "local variables cannot have annotations", dec.span)
@@ -802,7 +1053,10 @@ class Checker:
             if e.id in self.unusable:
                 self.unusable_uses += 1
                 return None   # its declaration's error says what is wrong
-            if e.id in intrinsics.TABLE:
+            if e.id == "this":
+                self.error("bad-expression", "'this' can only be used inside a member function of a struct or "
+                           "class with fields", e.span)
+            elif e.id in intrinsics.TABLE:
                 self.error("bad-expression", f"intrinsic '{e.id}' must be called", e.span)
             else:
                 self.error("undeclared", f"undeclared identifier '{e.id}'{self.did_you_mean(e.id)}", e.span)
@@ -810,6 +1064,9 @@ class Checker:
         if isinstance(sym, FunctionGroup):
             self.error("bad-expression", f"function '{e.id}' must be called", e.span)
             return None
+        if isinstance(sym, _Member):  # a field read inside a method: this.field
+            this = self.scope.lookup("this")
+            return ir.FieldRef(sym.field.type, ir.VarRef(this.type, this, span=e.span), e.id, span=e.span)
         return ir.VarRef(sym.type, sym, span=e.span)
 
     def did_you_mean(self, name: str, functions: bool = False, with_intrinsics: bool = True) -> str:
@@ -1113,6 +1370,12 @@ class Checker:
             return None
         name = e.callee.id
         sym = self.scope.lookup(name)
+        if isinstance(sym, FunctionGroup) and sym.owner is not None:  # a sibling method: this.M(...)
+            if not sym.owner.has_this:
+                return self.user_call(sym, args, e)
+            this = self.scope.lookup("this")
+            obj = ir.VarRef(this.type, this, span=e.callee.span)
+            return self.user_call(sym, [obj, *args], A.Call(e.callee, (e.callee, *e.args), span=e.span))
         if isinstance(sym, FunctionGroup):
             return self.user_call(sym, args, e)
         if sym is not None:
@@ -1155,6 +1418,18 @@ class Checker:
         args = [self.expr(a) for a in e.args]
         if None in args:
             return None
+        if isinstance(obj.type, T.Interface):
+            return self.interface_call(obj, args, e)
+        info = self.classes.get(obj.type.uid) if isinstance(obj.type, T.Struct) else None
+        if info is not None:
+            group = info.methods.get(e.callee.name)
+            if group is None:
+                self.error("no-member", f"'{obj.type}' has no method '{e.callee.name}'"
+                           f"{_suggest(e.callee.name, list(info.methods))}", e.callee.span)
+                return None
+            if not info.has_this:
+                return self.user_call(group, args, e)
+            return self.user_call(group, [obj, *args], A.Call(e.callee, (e.callee.obj, *e.args), span=e.span))
         resolved = intrinsics.resolve_method(obj.type, e.callee.name, [a.type for a in args])
         if resolved is None:
             names = [m for m, row in intrinsics.METHODS.items()
@@ -1167,6 +1442,22 @@ class Checker:
                        *[Note(f"candidate: {c}") for c in resolved.candidates])
             return None
         return self.intrinsic_call(e.callee.name, resolved, args, e, obj)
+
+    def interface_call(self, obj: ir.Expr, args: list[ir.Expr], e: A.Call) -> ir.Expr | None:
+        """`light.Shade(n)`: resolved against the interface's prototypes; the class comes per pass."""
+        if not isinstance(obj, ir.VarRef) or obj.var.storage != "interface":
+            self.error("unsupported", "interface methods can be called only on a global interface instance "
+                       "(an array element or a copy of one is not supported)", e.callee.obj.span)
+            return None
+        group = self.interfaces.get(obj.type.uid, {}).get(e.callee.name)
+        if group is None:
+            self.error("no-member", f"interface '{obj.type}' has no method '{e.callee.name}'"
+                       f"{_suggest(e.callee.name, list(self.interfaces.get(obj.type.uid, {})))}", e.callee.span)
+            return None
+        call = self.user_call(group, args, e)
+        if call is None:
+            return None
+        return ir.InterfaceCall(call.type, obj, e.callee.name, call.args, call.func, span=e.span)
 
     def user_call(self, group: FunctionGroup, args: list[ir.Expr], e: A.Call) -> ir.Expr | None:
         viable = []
@@ -1220,13 +1511,16 @@ class Checker:
         declared = Note(f"'{decl.signature()}' is declared here", decl.span)
         defaults = group.defaults.get(decl.uid, ())
         n_required = sum(1 for d in defaults if d is None)
+        skip = 1 if group.owner is not None and group.owner.has_this else 0  # `this` is no argument
         if not n_required <= len(args) <= len(decl.params):
+            n_required, args, decl = n_required - skip, args[skip:], replace(decl, params=decl.params[skip:])
             n = n_required if len(args) < n_required else len(decl.params)
             counted = f"{n} argument{'s' if n != 1 else ''}" if n_required == len(decl.params) else \
                 f"{'at least' if len(args) < n_required else 'at most'} {n} argument{'s' if n != 1 else ''}"
             self.error("no-overload", f"'{group.name}' takes {counted}, not {len(args)}", e.span, declared)
             return
         for k, (a, p, src) in enumerate(zip(args, decl.params, e.args)):
+            k -= skip
             if T.conversion_rank(a.type, p.type) is None:
                 self.error("bad-conversion", f"argument {k + 1} of '{group.name}': cannot implicitly convert from "
                            f"'{a.type}' to '{p.type}'", src.span, declared)
@@ -1246,6 +1540,13 @@ class Checker:
 
 
 # --------------------------------------------------------------------------- helpers
+
+
+def _root_uid(x: ir.Expr) -> int | None:
+    """The uid of the variable an lvalue expression writes into, if any."""
+    while isinstance(x, (ir.Swizzle, ir.MatrixSwizzle, ir.FieldRef, ir.Index, ir.Convert)):
+        x = x.operand if isinstance(x, ir.Convert) else x.base
+    return x.var.uid if isinstance(x, ir.VarRef) else None
 
 
 def _split_numeric(name: str):

@@ -198,6 +198,19 @@ class MethodCall(Expr):
     span: Span | None = _span()
 
 
+@dataclass(frozen=True)
+class InterfaceCall(Expr):
+    """`light.Shade(n)` on an interface instance: `decl` is the interface's prototype.  Lowering
+    replaces it, per compiled shader, by a Call of the method of the class bound to the instance
+    (fxc resolves interfaces statically; it has no runtime dynamic linkage)."""
+
+    obj: Expr
+    name: str
+    args: tuple[Expr, ...]
+    decl: FunctionDecl = field(compare=False, repr=False)
+    span: Span | None = _span()
+
+
 # --------------------------------------------------------------------------- statements
 
 

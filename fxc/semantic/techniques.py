@@ -8,6 +8,7 @@ arguments) and handed to `entry.py`, which checks the entry points as a stage of
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from ..diagnostics import Note, closest
 from ..effect import Annotation, Effect, Parameter, Pass, Preshader, Ref, ScriptCommand, ShaderBinding, \
@@ -297,9 +298,13 @@ class EffectBuilder:
         if b is None:
             shaders.pop(stage, None)
             nulls.add(stage)
-        else:
-            shaders[stage] = b
-            nulls.discard(stage)
+            return
+        b = self.link_interfaces(stage, b, e.span)
+        if b is _FAILED:
+            nulls.add(stage + "-failed")
+            return
+        shaders[stage] = b
+        nulls.discard(stage)
 
     def state_call(self, s: A.StateCall, shaders, nulls, assigned) -> None:
         call = s.call
@@ -363,6 +368,8 @@ class EffectBuilder:
                 return self.compile(stage, e.args[0].id, inner.callee.id, inner.args, e.span)
             self.error("bad-shader", "CompileShader takes a profile and a call: CompileShader(vs_4_0, VS())", e.span)
             return _FAILED
+        if isinstance(e, A.Call) and isinstance(e.callee, A.Name) and e.callee.id.lower() == "bindinterfaces":
+            return self.bind_interfaces(stage, e)
         if isinstance(e, A.Call) and isinstance(e.callee, A.Name) and e.callee.id.lower().startswith("constructgswithso"):
             self.error("unsupported", "stream output (ConstructGSWithSO) is not supported", e.span)
             return _FAILED
@@ -376,6 +383,94 @@ class EffectBuilder:
         self.error("bad-shader", f"a {STAGE_NAMES[stage]} shader state takes 'compile {stage}_3_0 Function(...)', "
                    "a shader variable or NULL", e.span)
         return _FAILED
+
+    def interface_uses(self, decl: ir.FunctionDecl) -> list[ir.Variable]:
+        """The interface instances the function calls methods of, itself or through its callees,
+        in declaration order, each with one call of each of its methods called (by prototype uid)."""
+        by_uid = self.module.functions_by_uid
+        seen, stack, used = {decl.uid}, [decl.uid], {}
+        while stack:
+            fn = by_uid.get(stack.pop())
+            if fn is None:
+                continue
+            for n in ir.walk(fn.body):
+                if isinstance(n, ir.Call) and n.func.uid not in seen:
+                    seen.add(n.func.uid)
+                    stack.append(n.func.uid)
+                elif isinstance(n, ir.InterfaceCall):
+                    used.setdefault(n.obj.var.uid, (n.obj.var, {}))[1].setdefault(n.decl.uid, n)
+        order = self.module.global_order
+        return [used[uid] for uid in sorted(used, key=order.__getitem__)]
+
+    def bind_interfaces(self, stage: str, e: A.Call):
+        """`BindInterfaces(shader, instance, ...)`: the class instances, in order, for the interface
+        instances without an initial value that the shader calls through (declaration order)."""
+        if not e.args:
+            self.error("bad-shader", "BindInterfaces takes a shader and the class instances to bind: "
+                       "BindInterfaces(CompileShader(ps_5_0, PS()), g_instance)", e.span)
+            return _FAILED
+        b = self.shader_value(stage, e.args[0])
+        if b is _FAILED or b is None:
+            if b is None:
+                self.error("bad-shader", "BindInterfaces needs a shader, not NULL", e.args[0].span)
+            return _FAILED
+        binding, decl = b
+        if binding.interfaces:
+            self.error("bad-shader", "this shader's interfaces are bound already", e.args[0].span)
+            return _FAILED
+        open_ = [v for v, _ in self.interface_uses(decl) if v.uid not in self.c.interface_defaults]
+        if len(e.args) - 1 != len(open_):
+            names = ", ".join(f"'{v.name}' ({v.type})" for v in open_) or "none"
+            self.error("bind-interfaces", f"'{binding.entry}' calls through {len(open_)} unbound interface "
+                       f"instance{'s' if len(open_) != 1 else ''} ({names}) but BindInterfaces gives "
+                       f"{len(e.args) - 1} class instance{'s' if len(e.args) != 2 else ''}", e.span)
+            return _FAILED
+        bound = []
+        for v, a in zip(open_, e.args[1:]):
+            inst = self.c.class_instance(a, v.type)
+            if inst is None:
+                return _FAILED
+            bound.append((v.name, inst.name))
+        return replace(binding, interfaces=tuple(bound)), decl
+
+    def link_interfaces(self, stage: str, b, span) -> bool:
+        """Every interface instance the shader calls through has a class instance: from
+        BindInterfaces, else from its initial value (added to the binding here)."""
+        binding, decl = b
+        bound = dict(binding.interfaces)
+        links = list(binding.interfaces)
+        ok = True
+        for v, calls in self.interface_uses(decl):
+            if v.name in bound:
+                ok = self.check_writes(v, self.c.globals.lookup(bound[v.name]), calls) and ok
+                continue
+            inst = self.c.interface_defaults.get(v.uid)
+            if inst is None:
+                self.error("bind-interfaces", f"the {STAGE_NAMES[stage]} shader '{binding.entry}' calls methods of "
+                           f"interface instance '{v.name}', which no class instance is bound to: bind one with "
+                           f"BindInterfaces(CompileShader(...), instance) or give '{v.name}' an initial value",
+                           span, Note(f"'{v.name}' is declared here", v.span))
+                ok = False
+            else:
+                ok = self.check_writes(v, inst, calls) and ok
+                links.append((v.name, inst.name))
+        if ok and links != list(binding.interfaces):
+            b = (replace(binding, interfaces=tuple(links)), decl)
+        return b if ok else _FAILED
+
+    def check_writes(self, v: ir.Variable, inst: ir.Variable, calls) -> bool:
+        """A method that writes its fields cannot run on an effect parameter (a constant)."""
+        if inst.storage != "global":
+            return True
+        info = self.c.classes[inst.type.uid]
+        for call in calls.values():
+            impl = self.c.implementation(info, call.decl)
+            if impl is not None and impl.params and impl.params[0].direction == "inout":
+                self.error("bad-lvalue", f"'{v.name}.{call.name}' runs '{info.type}.{call.name}', which writes fields "
+                           f"of its object, and '{inst.name}' is a parameter of the effect (constant); bind a static "
+                           "class instance", call.span, Note(f"'{inst.name}' is declared here", inst.span))
+                return False
+        return True
 
     def shader_variable(self, stage: str, var: ir.Variable, e: A.Expr, index):
         """`VertexShader = vs;` or `(vsArray[i])`: the shader the variable's initialiser compiled."""

@@ -119,6 +119,18 @@ class Struct(Type):
         return next((f for f in self.fields if f.name == name), None)
 
 
+@dataclass(frozen=True, slots=True)
+class Interface(Type):
+    """An `interface` (shader model 5 dynamic linkage): methods only, no data.  Its instances
+    stand for a class instance that a pass binds (BindInterfaces) or that initialises them."""
+
+    name: str
+    uid: int = 0
+
+    def __str__(self) -> str:
+        return self.name
+
+
 # Texture kinds and their dimensionality (the coordinate size for sampling).
 TEXTURE_DIMS = {
     "texture": None, "texture1D": 1, "texture2D": 2, "texture3D": 3, "textureCUBE": "cube",

@@ -1,0 +1,46 @@
+"""Pass 0: link a shader's interface calls statically to the classes its pass binds.
+
+`g_light.Shade(n)`, with `g_light` bound to the class instance `g_sun` (BindInterfaces, or the
+interface instance's initial value), becomes a call of the class's method `DirLight_Shade(g_sun, n)`
+(no object argument when the class has no fields).  Direct3D 11 would pick the class at draw time
+(dynamic linkage, ID3D11ClassLinkage); fxc links once per compiled shader, so the runtime never
+sees an interface.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from ..effect import ShaderBinding
+from ..semantic import ir
+
+
+def link_interfaces(module: ir.Module, binding: ShaderBinding) -> ir.Module:
+    """A module whose functions call, for each interface instance the binding links, the
+    methods of the class instance bound to it."""
+    by_name = module.globals_by_name
+    instances = {by_name[iface].uid: by_name[inst] for iface, inst in binding.interfaces}
+
+    def method(inst: ir.Variable, call: ir.InterfaceCall) -> ir.FunctionDecl:
+        name = f"{inst.type.name}_{call.name}"
+        for f in module.functions_by_name.get(name, ()):
+            params = f.decl.params
+            has_this = bool(params) and params[0].name == "this" and params[0].type == inst.type
+            if [p.type for p in params[has_this:]] == [p.type for p in call.decl.params]:
+                return f.decl
+        raise LookupError(f"no method {name} for {call.decl.signature()}")  # the checker made sure
+
+    def link(e):
+        if not isinstance(e, ir.InterfaceCall) or e.obj.var.uid not in instances:
+            return None
+        inst = instances[e.obj.var.uid]
+        decl = method(inst, e)
+        args = e.args
+        if len(decl.params) > len(e.args):
+            args = (ir.VarRef(inst.type, inst, span=e.obj.span), *args)
+        return ir.Call(e.type, decl, args, span=e.span)
+
+    functions = tuple(replace(f, body=ir.transform(f.body, link))
+                      if any(isinstance(n, ir.InterfaceCall) for n in ir.walk(f.body)) else f
+                      for f in module.functions)
+    return replace(module, functions=functions)
