@@ -1421,6 +1421,104 @@ CASES = [
      '#pragma pack_matrix(diagonal)\n'
      '^~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
 
+    # ---- classes, interfaces and member functions (shader model 5 dynamic linkage, linked statically)
+    ('method_missing',
+     'interface I { float F(float x); }; class C : I { float v; float G(float x) { return x; } };',
+     "t.fx:1:36: error: class 'C' does not implement 'float F(float x)' of interface 'I' [missing-method]\n"
+     'interface I { float F(float x); }; class C : I { float v; float G(float x) { return x; } };\n'
+     '                                   ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'
+     't.fx:1:15: note: the interface declares it here\n'
+     'interface I { float F(float x); }; class C : I { float v; float G(float x) { return x; } };\n'
+     '              ^~~~~~~~~~~~~~~~~\n'),
+    ('interface_field',
+     'interface I { float v; float F(); };',
+     "t.fx:1:15: error: interface 'I' cannot hold variables: an interface declares only methods; the classes that implement it hold the data [bad-member]\n"
+     'interface I { float v; float F(); };\n'
+     '              ^~~~~~~~\n'),
+    ('interface_method_body',
+     'interface I { float F() { return 1; } };',
+     "t.fx:1:25: error: interface method 'F' cannot have a body: an interface declares methods and the classes that implement it define them [bad-member]\n"
+     'interface I { float F() { return 1; } };\n'
+     '                        ^~~~~~~~~~~~~\n'),
+    ('no_method',
+     'struct S { float v; float Get() { return v; } }; float f() { S s = (S)0; return s.Gett(); }',
+     "t.fx:1:81: error: 'S' has no method 'Gett'; did you mean 'Get'? [no-member]\n"
+     'struct S { float v; float Get() { return v; } }; float f() { S s = (S)0; return s.Gett(); }\n'
+     '                                                                                ^~~~~~\n'),
+    ('method_writes_parameter',
+     'struct S { float v; void Add(float x) { v += x; } }; S g; float f() { g.Add(1); return g.v; }',
+     "t.fx:1:71: error: 'inout' argument 'this': global variable 'g' is a parameter of the effect and implicitly constant; declare it 'static' to write it [bad-lvalue]\n"
+     'struct S { float v; void Add(float x) { v += x; } }; S g; float f() { g.Add(1); return g.v; }\n'
+     '                                                                      ^\n'
+     "t.fx:1:56: note: 'g' is declared here\n"
+     'struct S { float v; void Add(float x) { v += x; } }; S g; float f() { g.Add(1); return g.v; }\n'
+     '                                                       ^\n'),
+    ('this_outside_method',
+     'float f() { return this.x; }',
+     "t.fx:1:20: error: 'this' can only be used inside a member function of a struct or class with fields [bad-expression]\n"
+     'float f() { return this.x; }\n'
+     '                   ^~~~\n'),
+    ('method_arg_count',
+     'struct S { float v; float Get(float k) { return v * k; } }; float f() { S s = (S)0; return s.Get(); }',
+     "t.fx:1:92: error: 'Get' takes 1 argument, not 0 [no-overload]\n"
+     'struct S { float v; float Get(float k) { return v * k; } }; float f() { S s = (S)0; return s.Get(); }\n'
+     '                                                                                           ^~~~~~~\n'
+     "t.fx:1:21: note: 'float S_Get(S this, float k)' is declared here\n"
+     'struct S { float v; float Get(float k) { return v * k; } }; float f() { S s = (S)0; return s.Get(); }\n'
+     '                    ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('struct_base',
+     'interface I { float F(); }; struct S : I { float F() { return 1; } };',
+     "t.fx:1:29: error: struct 'S' cannot derive from 'I': declare it as a class to implement an interface [bad-base]\n"
+     'interface I { float F(); }; struct S : I { float F() { return 1; } };\n'
+     '                            ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('unbound_interface',
+     'interface I { float4 F(); }; class C : I { float4 F() { return 1; } }; C c; I g_i;\n'
+     'void VS(float4 p : POSITION, out float4 o : SV_Position) { o = p; }\n'
+     'float4 PS() : SV_Target { return g_i.F(); }\n'
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(CompileShader(ps_5_0, PS())); } }',
+     "t.fx:4:87: error: the pixel shader 'PS' calls methods of interface instance 'g_i', which no class instance is bound to: bind one with BindInterfaces(CompileShader(...), instance) or give 'g_i' an initial value [bind-interfaces]\n"
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(CompileShader(ps_5_0, PS())); } }\n'
+     '                                                                                      ^~~~~~~~~~~~~~~~~~~~~~~~~~~\n'
+     "t.fx:1:79: note: 'g_i' is declared here\n"
+     'interface I { float4 F(); }; class C : I { float4 F() { return 1; } }; C c; I g_i;\n'
+     '                                                                              ^~~\n'),
+    ('bind_not_implementing',
+     'interface I { float4 F(); }; class C { float4 F() { return 1; } }; C c; I g_i;\n'
+     'void VS(float4 p : POSITION, out float4 o : SV_Position) { o = p; }\n'
+     'float4 PS() : SV_Target { return g_i.F(); }\n'
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), c)); } }',
+     "t.fx:4:131: error: 'c' is a 'C', which does not implement interface 'I' [bad-interface]\n"
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), c)); } }\n'
+     '                                                                                                                                  ^\n'),
+    ('bind_count',
+     'interface I { float4 F(); }; class C : I { float4 F() { return 1; } }; C c; I g_i;\n'
+     'void VS(float4 p : POSITION, out float4 o : SV_Position) { o = p; }\n'
+     'float4 PS() : SV_Target { return g_i.F(); }\n'
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), c, c)); } }',
+     "t.fx:4:87: error: 'PS' calls through 1 unbound interface instance ('g_i' (I)) but BindInterfaces gives 2 class instances [bind-interfaces]\n"
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), c, c)); } }\n'
+     '                                                                                      ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('bind_writer_to_parameter',
+     'interface I { float4 F(); }; class C : I { float4 k; float4 F() { k += 1; return k; } }; C c; I g_i;\n'
+     'void VS(float4 p : POSITION, out float4 o : SV_Position) { o = p; }\n'
+     'float4 PS() : SV_Target { return g_i.F(); }\n'
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), c)); } }',
+     "t.fx:3:34: error: 'g_i.F' runs 'C.F', which writes fields of its object, and 'c' is a parameter of the effect (constant); bind a static class instance [bad-lvalue]\n"
+     'float4 PS() : SV_Target { return g_i.F(); }\n'
+     '                                 ^~~~~~~\n'
+     "t.fx:1:92: note: 'c' is declared here\n"
+     'interface I { float4 F(); }; class C : I { float4 k; float4 F() { k += 1; return k; } }; C c; I g_i;\n'
+     '                                                                                           ^\n'),
+    ('interface_parameter',
+     'interface I { float F(); }; float f(I i) { return i.F(); }',
+     "t.fx:1:37: error: interface parameter 'i': fxc binds interfaces only through global interface instances; declare 'I g_i;' and bind it with BindInterfaces in the pass [unsupported]\n"
+     'interface I { float F(); }; float f(I i) { return i.F(); }\n'
+     '                                    ^~~\n'),
+    ('class_inheritance',
+     'class A { float v; }; class B : A { float w; };',
+     "t.fx:1:23: error: class 'B' derives from class 'A': fxc does not support class inheritance; derive from interfaces only [unsupported]\n"
+     'class A { float v; }; class B : A { float w; };\n'
+     '                      ^~~~~~~~~~~~~~~~~~~~~~~~\n'),
 ]
 
 
