@@ -140,4 +140,6 @@ def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:
         keys += [k for k in prog.samplers if k not in keys]
     for prog in programs.values():
         prog.pass_uniforms = shared
+        # a uniform block declares every parameter of the pass: the struct types of those too
+        prog.structs = structs_in_order([*prog.structs, *(v.type for v in shared)])
         prog.samplers = {k: replace(b, binding=keys.index(k)) for k, b in prog.samplers.items()}
