@@ -683,3 +683,59 @@ def test_demo_effect_checks_clean(path):
 
 def test_there_are_demo_effects():
     assert len(DEMOS) >= 19
+
+
+# ---------------------------------------------------------------------------------------------
+# Classes, interfaces and member functions.
+
+CLASSES = """
+interface ILight { float3 Shade(float3 n); };
+class DirLight : ILight { float3 dir; float3 color; float3 Shade(float3 n) { return color * saturate(dot(n, dir)); } };
+class Ambient : ILight { float3 color; float3 Shade(float3 n) { return color; } };
+class Black : ILight { float3 Shade(float3 n) { return 0; } };
+struct Counter { float v; void Add(float x) { v += x; } void AddTwice(float x) { Add(x); this.Add(x); }
+                 float Get() { return v; } float Get(float k) { return v * k; } };
+DirLight g_sun; Ambient g_sky; Black g_black;
+ILight g_light;
+ILight g_default = g_sky;
+void VS(float4 p : POSITION, out float4 o : SV_Position, out float3 n : NORMAL) { o = p; n = 0; }
+float4 PS(float3 n : NORMAL) : SV_Target { return float4(g_light.Shade(n) + g_default.Shade(n), 1); }
+float4 PS2() : SV_Target { Counter c; c.v = 1; c.AddTwice(2); return c.Get() + c.Get(2); }
+technique11 T {
+    pass Sun { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), g_sun)); }
+    pass None { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), g_black)); }
+    pass Counter { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(CompileShader(ps_5_0, PS2())); }
+}
+"""
+
+
+def test_methods_take_the_object_first_in_or_inout():
+    r = check_clean(CLASSES)
+    get, get_k = [f for f in r.module.functions if f.decl.name == "Counter_Get"]
+    assert [(p.name, p.direction) for p in get.decl.params] == [("this", "in")]
+    assert [p.name for p in get_k.decl.params] == ["this", "k"]
+    add, twice = function(r, "Counter_Add"), function(r, "Counter_AddTwice")
+    assert add.decl.params[0].direction == "inout"
+    assert twice.decl.params[0].direction == "inout"  # writes through Add
+    assert function(r, "DirLight_Shade").decl.params[0].direction == "in"
+    assert [p.name for p in function(r, "Black_Shade").decl.params] == ["n"]  # no fields, no object
+    # a field named bare inside a method reads this.field
+    shade = function(r, "DirLight_Shade")
+    refs = [n for n in nodes(shade.body, ir.FieldRef)]
+    assert {(n.field, n.base.var.name) for n in refs} == {("color", "this"), ("dir", "this")}
+    # c.AddTwice(2): a call of the method with c as its first argument
+    calls = [n for n in nodes(function(r, "PS2").body, ir.Call)]
+    assert [(c.func.name, c.args[0].var.name) for c in calls] == [
+        ("Counter_AddTwice", "c"), ("Counter_Get", "c"), ("Counter_Get", "c")]
+
+
+def test_interface_instances_are_linked_per_pass():
+    r = check_clean(CLASSES)
+    calls = nodes(function(r, "PS").body, ir.InterfaceCall)
+    assert [(c.obj.var.name, c.name) for c in calls] == [("g_light", "Shade"), ("g_default", "Shade")]
+    passes = {p.name: p for p in r.effect.techniques[0].passes}
+    assert passes["Sun"].shader("ps").interfaces == (("g_light", "g_sun"), ("g_default", "g_sky"))
+    assert passes["None"].shader("ps").interfaces == (("g_light", "g_black"), ("g_default", "g_sky"))
+    assert passes["Counter"].shader("ps").interfaces == ()
+    # interface instances are no effect parameters; class instances are
+    assert r.effect.parameter("g_light") is None and r.effect.parameter("g_sun") is not None

@@ -24,3 +24,20 @@ def test_effect_parses_and_round_trips(path):
     assert r.ok, render_all(r.diags)
     assert r.diags.items == [], render_all(r.diags)
     assert round_trip(r.unit) == r.unit
+
+
+CLASS_INPUTS = sorted((ROOT / "tests" / "golden" / "inputs").glob("classes.fx")) + \
+    sorted((ROOT / "tests" / "conformance" / "functions").glob("classes.fx"))
+
+
+@pytest.mark.parametrize("path", CLASS_INPUTS, ids=[p.name for p in CLASS_INPUTS])
+def test_classes_round_trip(path):
+    """Interfaces, classes with bases and methods, struct methods and `this` print back."""
+    r = parse_file(str(path), _options_for(path))
+    assert r.ok, render_all(r.diags)
+    assert round_trip(r.unit) == r.unit
+
+
+def _options_for(path):
+    from fxc.pipeline import Options
+    return Options(include_dirs=[str(ROOT / "tests" / "conformance")])

@@ -348,3 +348,24 @@ def test_spans_through_macro():
     init = only(unit).declarators[0].init
     assert init == A.FloatLit(1.0, "1.0")
     assert init.span.location() == ("t.fx", 2, 11)  # the use site
+
+
+def test_interface_class_and_struct_methods():
+    unit = parse_ok("interface I { float3 F(float3 n); float G(); };\n"
+                    "class C : I, J { float3 c; float3 F(float3 n) { return c * this.c; } float G() { return 1; } };\n"
+                    "struct S { float v; void Add(float x) { v += x; } };\n")
+    iface, cls, st = [d.struct for d in unit.decls]
+    assert (iface.kind, iface.name, iface.members, [m.name for m in iface.methods]) == ("interface", "I", (), ["F", "G"])
+    assert iface.methods[0].body is None
+    assert (cls.kind, cls.bases, [m.name for m in cls.methods]) == ("class", ("I", "J"), ["F", "G"])
+    assert cls.members[0].declarators[0].name == "c"
+    ret = cls.methods[0].body.stmts[0].value
+    assert ret.right == A.Member(A.Name("this"), "c")
+    assert (st.kind, [m.name for m in st.methods]) == ("struct", ["Add"])
+    assert round_trip(unit) == unit
+
+
+def test_class_names_are_types():
+    unit = parse_ok("class C { float v; }; interface I { float F(); }; C c; I i; float f() { return (C)0; }")
+    assert unit.decls[2].type == A.TypeRef("C", user=True)
+    assert unit.decls[3].type == A.TypeRef("I", user=True)
