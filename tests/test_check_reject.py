@@ -1509,16 +1509,37 @@ CASES = [
      "t.fx:1:92: note: 'c' is declared here\n"
      'interface I { float4 F(); }; class C : I { float4 k; float4 F() { k += 1; return k; } }; C c; I g_i;\n'
      '                                                                                           ^\n'),
-    ('interface_parameter',
-     'interface I { float F(); }; float f(I i) { return i.F(); }',
-     "t.fx:1:37: error: interface parameter 'i': fxc binds interfaces only through global interface instances; declare 'I g_i;' and bind it with BindInterfaces in the pass [unsupported]\n"
-     'interface I { float F(); }; float f(I i) { return i.F(); }\n'
-     '                                    ^~~\n'),
     ('class_inheritance',
      'class A { float v; }; class B : A { float w; };',
      "t.fx:1:23: error: class 'B' derives from class 'A': fxc does not support class inheritance; derive from interfaces only [unsupported]\n"
      'class A { float v; }; class B : A { float w; };\n'
      '                      ^~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('interface_passed_to_function',
+     'interface I { float F(); }; class C : I { float F() { return 1; } }; C c; I g = c;\n'
+     'float h(I i) { return i.F(); }\n'
+     'float f() { return h(g); }',
+     "t.fx:3:22: error: passing interface instance 'g' to 'h': fxc links interfaces statically and only an entry point's interface parameters are bound (by 'compile' or BindInterfaces); call the methods on the instance itself [unsupported]\n"
+     'float f() { return h(g); }\n'
+     '                     ^\n'),
+    ('unbound_interface_parameter',
+     'interface I { float4 F(); }; class C : I { float4 F() { return 1; } };\n'
+     'void VS(float4 p : POSITION, out float4 o : SV_Position) { o = p; }\n'
+     'float4 PS(I color) : SV_Target { return color.F(); }\n'
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(CompileShader(ps_5_0, PS())); } }',
+     "t.fx:4:87: error: the pixel shader 'PS' calls methods of its interface parameter 'color', which no class instance is bound to: bind one with BindInterfaces(CompileShader(...), instance), or make it 'uniform' and give one in 'compile' [bind-interfaces]\n"
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_5_0, VS())); SetPixelShader(CompileShader(ps_5_0, PS())); } }\n'
+     '                                                                                      ^~~~~~~~~~~~~~~~~~~~~~~~~~~\n'
+     "t.fx:3:11: note: 'color' is declared here\n"
+     'float4 PS(I color) : SV_Target { return color.F(); }\n'
+     '          ^~~~~~~\n'),
+    ('dynamic_linkage_needs_sm5',
+     'interface I { float4 F(); }; class C : I { float4 F() { return 1; } }; C c; I g = c;\n'
+     'void VS(float4 p : POSITION, out float4 o : SV_Position) { o = p; }\n'
+     'float4 PS(uniform I color) : SV_Target { return color.F(); }\n'
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS(g))); } }',
+     "t.fx:4:87: error: 'PS' calls through interface instance 'g': that is dynamic linkage, which needs shader model 5 (ps_5_0), not ps_4_0; a shader model 4 shader may only take uniform interface parameters bound to class instances in 'compile' [bind-interfaces]\n"
+     'technique11 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS(g))); } }\n'
+     '                                                                                      ^~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
 ]
 
 

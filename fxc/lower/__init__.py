@@ -17,13 +17,14 @@ from dataclasses import replace
 
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
+from ..semantic import types as T
 from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
 from .fixed_function import FixedVertexShader
 from .interface import pixel_interface, vertex_interface
 from .interfaces import link_interfaces
 from .program import StageProgram
 from .samplers import collect_samplers
-from .specialise import specialise
+from .specialise import find_entry, specialise
 
 _ALPHA_FUNCS = {1: "never", 2: "<", 3: "==", 4: "<=", 5: ">", 6: "!=", 7: ">=", 8: "always"}
 
@@ -42,10 +43,10 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
                 vs_outputs: dict | None = None, p: Pass | None = None,
                 nodes: BodyNodes | None = None) -> StageProgram:
     nodes = nodes if nodes is not None else BodyNodes()  # each body walked once
-    if binding.interfaces:
-        module = link_interfaces(module, binding)
     globals_by_name = module.globals_by_name
     entry = specialise(module, binding, globals_by_name)
+    if binding.interfaces or any(isinstance(p.type, T.Interface) for p in find_entry(module, binding).decl.params):
+        module, entry = link_interfaces(module, entry, binding)
     functions = reachable_functions(module, entry, nodes)
     gvars = used_globals(functions, module, nodes)
     functions, gvars, init_types = _with_initialisers(module, functions, gvars, nodes)

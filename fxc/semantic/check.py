@@ -692,10 +692,13 @@ class Checker:
                     self.error("bad-type", f"parameter '{p.name}' cannot be void", p.span)
                 ok = False
                 continue
-            if isinstance(pt, T.Interface) or isinstance(pt, T.Array) and isinstance(pt.element, T.Interface):
-                self.error("unsupported", f"interface parameter '{p.name}': fxc binds interfaces only through global "
-                           f"interface instances; declare '{pt} g_{p.name};' and bind it with BindInterfaces in the "
-                           "pass", p.span)
+            if isinstance(pt, T.Array) and isinstance(pt.element, T.Interface):
+                self.error("unsupported", f"interface array parameter '{p.name}' is not supported; pass one "
+                           "interface instance per parameter", p.span)
+                ok = False
+                continue
+            if isinstance(pt, T.Interface) and ("out" in p.modifiers or "inout" in p.modifiers):
+                self.error("bad-type", f"interface parameter '{p.name}' can only be an input", p.span)
                 ok = False
                 continue
             direction = "inout" if "inout" in p.modifiers or ("in" in p.modifiers and "out" in p.modifiers) \
@@ -1445,9 +1448,9 @@ class Checker:
 
     def interface_call(self, obj: ir.Expr, args: list[ir.Expr], e: A.Call) -> ir.Expr | None:
         """`light.Shade(n)`: resolved against the interface's prototypes; the class comes per pass."""
-        if not isinstance(obj, ir.VarRef) or obj.var.storage != "interface":
-            self.error("unsupported", "interface methods can be called only on a global interface instance "
-                       "(an array element or a copy of one is not supported)", e.callee.obj.span)
+        if not isinstance(obj, ir.VarRef) or obj.var.storage not in ("interface", "param"):
+            self.error("unsupported", "interface methods can be called only on a global interface instance or an "
+                       "interface parameter (an array element or a copy of one is not supported)", e.callee.obj.span)
             return None
         group = self.interfaces.get(obj.type.uid, {}).get(e.callee.name)
         if group is None:
@@ -1460,6 +1463,12 @@ class Checker:
         return ir.InterfaceCall(call.type, obj, e.callee.name, call.args, call.func, span=e.span)
 
     def user_call(self, group: FunctionGroup, args: list[ir.Expr], e: A.Call) -> ir.Expr | None:
+        passed = next((a for a in args if isinstance(a.type, T.Interface)), None)
+        if passed is not None:
+            self.error("unsupported", f"passing interface instance '{passed.var.name}' to '{group.name}': fxc links "
+                       "interfaces statically and only an entry point's interface parameters are bound (by "
+                       "'compile' or BindInterfaces); call the methods on the instance itself", passed.span)
+            return None
         viable = []
         for decl in group.decls:
             defaults = group.defaults.get(decl.uid, ())

@@ -130,7 +130,7 @@ class EntryChecker:
         ins: list[Varying] = []
         outs: list[Varying] = []
         for p in decl.params:
-            if "uniform" in p.modifiers:
+            if "uniform" in p.modifiers or isinstance(p.type, T.Interface):  # interfaces: bound, not varyings
                 continue
             if isinstance(p.type, (T.Texture, T.Sampler)) or isinstance(p.type, T.Object) and \
                     p.type.kind not in T.STREAM_KINDS:

@@ -384,7 +384,27 @@ class EffectBuilder:
                    "a shader variable or NULL", e.span)
         return _FAILED
 
-    def interface_uses(self, decl: ir.FunctionDecl) -> list[ir.Variable]:
+    def interface_slots(self, binding: ShaderBinding, decl: ir.FunctionDecl) -> list[tuple[ir.Variable, dict]]:
+        """What BindInterfaces binds, in order: the entry point's interface parameters that are not
+        `uniform`, then the interface instances without an initial value it calls through (itself,
+        its callees, or a uniform interface parameter bound to one), in declaration order; each with
+        the calls made through it (for check_writes)."""
+        uses = dict((v.uid, (v, calls)) for v, calls in self.interface_uses(decl))
+        params = [(p, uses.pop(p.uid, (p, {}))[1]) for p in decl.params
+                  if isinstance(p.type, T.Interface) and "uniform" not in p.modifiers]
+        uniforms = [p for p in decl.params if "uniform" in p.modifiers]
+        for p, arg in zip(uniforms, binding.args):
+            if isinstance(p.type, T.Interface):
+                calls = uses.pop(p.uid, (p, {}))[1]
+                g = self.c.globals.lookup(arg.name)
+                if g.storage == "interface":
+                    uses.setdefault(g.uid, (g, {}))[1].update(calls)
+        order = self.module.global_order
+        globals_ = [uses[uid] for uid in sorted(uses, key=order.__getitem__)
+                    if uses[uid][0].uid not in self.c.interface_defaults]
+        return params + globals_
+
+    def interface_uses(self, decl: ir.FunctionDecl) -> list[tuple[ir.Variable, dict]]:
         """The interface instances the function calls methods of, itself or through its callees,
         in declaration order, each with one call of each of its methods called (by prototype uid)."""
         by_uid = self.module.functions_by_uid
@@ -400,7 +420,7 @@ class EffectBuilder:
                 elif isinstance(n, ir.InterfaceCall):
                     used.setdefault(n.obj.var.uid, (n.obj.var, {}))[1].setdefault(n.decl.uid, n)
         order = self.module.global_order
-        return [used[uid] for uid in sorted(used, key=order.__getitem__)]
+        return [used[uid] for uid in sorted(used, key=lambda uid: order.get(uid, -1))]
 
     def bind_interfaces(self, stage: str, e: A.Call):
         """`BindInterfaces(shader, instance, ...)`: the class instances, in order, for the interface
@@ -418,7 +438,7 @@ class EffectBuilder:
         if binding.interfaces:
             self.error("bad-shader", "this shader's interfaces are bound already", e.args[0].span)
             return _FAILED
-        open_ = [v for v, _ in self.interface_uses(decl) if v.uid not in self.c.interface_defaults]
+        open_ = [v for v, _ in self.interface_slots(binding, decl)]
         if len(e.args) - 1 != len(open_):
             names = ", ".join(f"'{v.name}' ({v.type})" for v in open_) or "none"
             self.error("bind-interfaces", f"'{binding.entry}' calls through {len(open_)} unbound interface "
@@ -440,12 +460,33 @@ class EffectBuilder:
         bound = dict(binding.interfaces)
         links = list(binding.interfaces)
         ok = True
-        for v, calls in self.interface_uses(decl):
+        uses = self.interface_uses(decl)
+        uniform_refs = {p.uid: self.c.globals.lookup(arg.name)
+                        for p, arg in zip([p for p in decl.params if "uniform" in p.modifiers], binding.args)
+                        if isinstance(p.type, T.Interface)}
+        for v, calls in list(uses):
+            g = uniform_refs.get(v.uid)
+            if g is not None:  # a uniform interface parameter: its class instance, or the instance it names
+                if g.storage == "interface":
+                    uses.append((g, calls))
+                else:
+                    ok = self.check_writes(v, g, calls) and ok
+        seen = set()
+        for v, calls in uses:
+            if v.uid in uniform_refs or v.uid in seen:
+                continue
+            seen.add(v.uid)
             if v.name in bound:
                 ok = self.check_writes(v, self.c.globals.lookup(bound[v.name]), calls) and ok
                 continue
             inst = self.c.interface_defaults.get(v.uid)
-            if inst is None:
+            if inst is None and v.storage == "param":
+                self.error("bind-interfaces", f"the {STAGE_NAMES[stage]} shader '{binding.entry}' calls methods of its "
+                           f"interface parameter '{v.name}', which no class instance is bound to: bind one with "
+                           f"BindInterfaces(CompileShader(...), instance), or make it 'uniform' and give one in "
+                           "'compile'", span, Note(f"'{v.name}' is declared here", v.span))
+                ok = False
+            elif inst is None:
                 self.error("bind-interfaces", f"the {STAGE_NAMES[stage]} shader '{binding.entry}' calls methods of "
                            f"interface instance '{v.name}', which no class instance is bound to: bind one with "
                            f"BindInterfaces(CompileShader(...), instance) or give '{v.name}' an initial value",
@@ -454,6 +495,12 @@ class EffectBuilder:
             else:
                 ok = self.check_writes(v, inst, calls) and ok
                 links.append((v.name, inst.name))
+        if ok and links and profile_model(binding.profile) < 5.0:
+            self.error("bind-interfaces", f"'{binding.entry}' calls through interface instance '{links[0][0]}': that is "
+                       f"dynamic linkage, which needs shader model 5 ({stage}_5_0), not {binding.profile}; a "
+                       "shader model 4 shader may only take uniform interface parameters bound to class instances "
+                       "in 'compile'", span)
+            ok = False
         if ok and links != list(binding.interfaces):
             b = (replace(binding, interfaces=tuple(links)), decl)
         return b if ok else _FAILED
@@ -560,6 +607,18 @@ class EffectBuilder:
         values = []
         uniforms = [p for p in decl.params if "uniform" in p.modifiers]
         for (a, x), p in zip(bound_args, uniforms):
+            if isinstance(p.type, T.Interface):
+                # a class instance specialises the shader; an interface instance stays a dependency,
+                # linked to its initial value or to what BindInterfaces gives
+                sym = self.c.globals.lookup(a.id) if isinstance(a, A.Name) else None
+                if isinstance(sym, ir.Variable) and sym.type == p.type:
+                    values.append(Ref(sym.name))
+                    continue
+                inst = self.c.class_instance(a, p.type)
+                if inst is None:
+                    return _FAILED
+                values.append(Ref(inst.name))
+                continue
             if isinstance(x, ir.VarRef) and x.var.storage == "global":
                 if T.conversion_rank(x.type, p.type) is None:
                     self.error("bad-conversion", f"cannot bind '{x.var.name}' ('{x.type}') to uniform parameter "

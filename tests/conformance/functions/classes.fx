@@ -57,3 +57,19 @@ technique InterfaceBoundFieldless < float4 Expected = {9, 8, 7, 6}; > {
 float4 Through(float4 x) { return g_default.GetColor(x); }
 float4 InterfaceInitialValue() : SV_Target { return Through(V); }
 technique InterfaceInitialValue < float4 Expected = {11, 22, 33, 44}; > { pass { PS5(InterfaceInitialValue); } }
+
+// Interface parameters of the entry point (Microsoft, "Interfaces and Classes in Effects"): a
+// uniform one takes a class instance in CompileShader (a ps_4_0 shader may do that: no dynamic
+// linkage is left), a non-uniform one is bound by BindInterfaces, before the interface instances.
+float4 UniformParameter(uniform IColor color) : SV_Target { return color.GetColor(V); }
+technique UniformInterfaceParameter < float4 Expected = {2, 6, 12, 20}; > {
+    pass { SetVertexShader(CompileShader(vs_4_0, QuadVS4()));
+           SetPixelShader(CompileShader(ps_4_0, UniformParameter(g_scaled))); } }
+technique UniformParameterThroughInstance < float4 Expected = {11, 22, 33, 44}; > {
+    pass { SetVertexShader(CompileShader(vs_5_0, QuadVS4()));
+           SetPixelShader(CompileShader(ps_5_0, UniformParameter(g_default))); } }
+
+float4 BoundParameter(IColor color) : SV_Target { return color.GetColor(V) + g_color.GetColor(V); }
+technique BoundInterfaceParameter < float4 Expected = {13, 28, 45, 64}; > {
+    pass { SetVertexShader(CompileShader(vs_5_0, QuadVS4()));
+           SetPixelShader(BindInterfaces(CompileShader(ps_5_0, BoundParameter()), g_scaled, g_offset)); } }
