@@ -739,3 +739,14 @@ def test_interface_instances_are_linked_per_pass():
     assert passes["Counter"].shader("ps").interfaces == ()
     # interface instances are no effect parameters; class instances are
     assert r.effect.parameter("g_light") is None and r.effect.parameter("g_sun") is not None
+
+
+def test_method_default_arguments_and_out_parameters():
+    r = check_clean("struct S { float v; float Get(float k = 2) { return v * k; }\n"
+                    "           void Split(out float a, inout float b) { a = v; b += v; } };\n"
+                    "float f() { S s = (S)1; float a, b = 1; s.Split(a, b); return s.Get() + s.Get(3) + a + b; }")
+    calls = nodes(function(r, "f").body, ir.Call)
+    assert [(c.func.name, len(c.args)) for c in calls] == [("S_Split", 3), ("S_Get", 2), ("S_Get", 2)]
+    assert [p.direction for p in function(r, "S_Split").decl.params] == ["in", "out", "inout"]
+    from fxc.semantic.fold import fold
+    assert calls[1].args[1].type == T.FLOAT and fold(calls[1].args[1], {}) == 2.0  # the default value

@@ -1540,6 +1540,16 @@ CASES = [
      "t.fx:4:87: error: 'PS' calls through interface instance 'g': that is dynamic linkage, which needs shader model 5 (ps_5_0), not ps_4_0; a shader model 4 shader may only take uniform interface parameters bound to class instances in 'compile' [bind-interfaces]\n"
      'technique11 T { pass P { SetVertexShader(CompileShader(vs_4_0, VS())); SetPixelShader(CompileShader(ps_4_0, PS(g))); } }\n'
      '                                                                                      ^~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('static_method',
+     'struct S { float v; static float Zero() { return 0; } };',
+     "t.fx:1:21: error: static method 'Zero' of struct 'S': fxc supports methods called on an object only; make it a global function [unsupported]\n"
+     'struct S { float v; static float Zero() { return 0; } };\n'
+     '                    ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n'),
+    ('method_prototype_only',
+     'class C { float v; float Get(); };',
+     "t.fx:1:20: error: method 'Get' of class 'C' has no body: fxc takes methods defined inside their class [unsupported]\n"
+     'class C { float v; float Get(); };\n'
+     '                   ^~~~~~~~~~~~\n'),
 ]
 
 

@@ -352,9 +352,16 @@ class Checker:
         for f in st.fields:
             info.scope.values[f.name] = _Member(f)
         self.classes[st.uid] = info
-        for m in s.methods:  # every signature first: a method may call one declared after it
-            self.function(replace(m, body=None), info)
+        methods = []
         for m in s.methods:
+            if "static" in m.modifiers:
+                self.error("unsupported", f"static method '{m.name}' of {s.kind} '{s.name}': fxc supports methods "
+                           "called on an object only; make it a global function", m.span)
+            else:
+                methods.append(m)
+        for m in methods:  # every signature first: a method may call one declared after it
+            self.function(replace(m, body=None), info)
+        for m in methods:
             if m.body is None:
                 self.error("unsupported", f"method '{m.name}' of {s.kind} '{s.name}' has no body: fxc takes "
                            f"methods defined inside their {s.kind}", m.span)
