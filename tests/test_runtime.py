@@ -182,3 +182,26 @@ def test_look_at_is_direct3ds_look_at_rh():
         expected[:3, 0], expected[:3, 1], expected[:3, 2] = x, y, z
         expected[3, :3] = [-x @ eye, -y @ eye, -z @ eye]
         assert np.allclose(look_at_rh(eye, at, up), expected, atol=1e-12)
+
+
+def test_class_instance_fields_reach_the_shader(tmp_path):
+    """A struct-typed parameter (a class instance bound to an interface) is set field by field."""
+    path = tmp_path / "classes.fx"
+    path.write_text("""
+interface IColor { float4 GetColor(); };
+class Tint : IColor { float3 rgb; float a; float4 GetColor() { return float4(rgb, a); } };
+class Flat : IColor { float4 GetColor() { return float4(1, 0, 0, 1); } };
+Tint g_tint = {0.25, 0.5, 0.75, 1};
+Flat g_flat;
+IColor g_color;
+float4 VS(float4 p : POSITION) : SV_Position { return p; }
+float4 PS() : SV_Target { return g_color.GetColor(); }
+technique11 Tinted { pass P { SetVertexShader(CompileShader(vs_5_0, VS()));
+                               SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), g_tint)); } }
+technique11 Red { pass P { SetVertexShader(CompileShader(vs_5_0, VS()));
+                           SetPixelShader(BindInterfaces(CompileShader(ps_5_0, PS()), g_flat)); } }
+""")
+    tinted = render(str(path), technique="Tinted", size=(8, 8), mesh="quad")
+    assert tuple(tinted[4, 4]) == (64, 128, 191, 255)
+    red = render(str(path), technique="Red", size=(8, 8), mesh="quad")
+    assert tuple(red[4, 4]) == (255, 0, 0, 255)

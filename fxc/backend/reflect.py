@@ -85,6 +85,21 @@ def std140(t: T.Type) -> tuple[int, int]:
     return 0, 4
 
 
+def struct_fields(t: T.Struct, types) -> list[dict] | None:
+    """The fields of a struct-typed uniform, for a host that sets them one by one (GLSL names
+    `u.field`; std140 offsets inside the struct); None when one is itself a struct or an array."""
+    out, offset = [], 0
+    for f in t.fields:
+        if not isinstance(f.type, T.Numeric):
+            return None
+        size, align = std140(f.type)
+        offset = -(-offset // align) * align
+        out.append({"name": f.name, "glsl": glsl_name(f.name), "type": str(f.type),
+                    "glsl_type": types.type(f.type), "offset": offset})
+        offset += size
+    return out
+
+
 def block_offsets(uniforms) -> dict[int, int]:
     """std140 offsets of the pass's uniform block members, by variable uid."""
     out, offset = {}, 0
@@ -124,6 +139,10 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
                          "row_major": v.row_major, "stages": []}
                 if state is not None:
                     entry["fixed_function"] = state
+                if isinstance(base, T.Struct) and size is None:
+                    fields = struct_fields(base, types)
+                    if fields is not None:
+                        entry["fields"] = fields
                 if vulkan:
                     entry.update({"set": 0, "binding": 0, "offset": offsets.get(v.uid)})
                 uniforms[v.uid] = entry

@@ -66,11 +66,25 @@ _DTYPES = {"float": "f4", "half": "f4", "min16float": "f4", "min10float": "f4", 
            "min12int": "i4", "uint": "u4", "min16uint": "u4", "dword": "u4", "bool": "i4"}
 
 
+def by_field(uniforms: list[dict]) -> list[dict]:
+    """The uniforms with each struct-typed one (reflection `fields`) as one entry per field."""
+    out = []
+    for u in uniforms:
+        if "fields" not in u:
+            out.append(u)
+            continue
+        default = u.get("default") or [None] * len(u["fields"])
+        for f, value in zip(u["fields"], default):
+            out.append({**u, "glsl": f"{u['glsl']}.{f['glsl']}", "type": f["type"], "default": value,
+                        "offset": None if u.get("offset") is None else u["offset"] + f["offset"]})
+    return out
+
+
 def std140_members(uniforms: list[dict]) -> list[dict]:
     """fxc's uniform block (glsl450 / spirv) from the reflection: std140, each HLSL row of a
     matrix one 16-byte column of the GLSL matrix."""
     out = []
-    for u in uniforms:
+    for u in by_field(uniforms):
         m = _HLSL_TYPE.match(u["type"])
         if not m or m.group(1) not in _DTYPES:
             raise RenderError(f"cannot fill a uniform of type {u['type']}")
@@ -348,7 +362,7 @@ class Runner:
                 rpass = _reflection_pass(reflection, case.technique, cp.name)
             program = GlslProgram(cp.sources["vs"], cp.sources["ps"],
                                   [(a["attribute"], a["semantic"]) for a in rpass["vertex_inputs"]],
-                                  [(u["glsl"], flat_value(u.get("default"))) for u in rpass["uniforms"]])
+                                  [(u["glsl"], flat_value(u.get("default"))) for u in by_field(rpass["uniforms"])])
             return self.worker.call("glsl", self.api, program, draw)
         from . import spirv_module as SM
 

@@ -346,22 +346,29 @@ class EffectRunner:
 
     def _upload(self, prog, info: dict) -> None:
         for u in info["uniforms"]:
-            name = u["glsl"]
-            if name not in prog:
-                continue  # optimised away by the driver
             value = self.value_of(u["parameter"], u.get("semantic"))
             if value is None:
                 continue
-            member = prog[name]
-            n = getattr(member, "dimension", 1) * max(1, getattr(member, "array_length", 1))
-            flat = np.asarray(value, dtype="f8").reshape(-1)
-            if flat.size < n:  # a float3 parameter given as float4 (lights), or a short default
-                flat = np.concatenate([flat, np.zeros(n - flat.size)])
-            flat = flat[:n]
-            if u["glsl_type"].startswith(("int", "ivec", "bool", "bvec", "uint", "uvec")):
-                member.value = int(flat[0]) if n == 1 else tuple(int(x) for x in flat)
+            if "fields" in u:  # a struct (a class instance): field by field
+                for f, v in zip(u["fields"], value):
+                    self._upload_one(prog, f"{u['glsl']}.{f['glsl']}", f["glsl_type"], v)
             else:
-                member.value = float(flat[0]) if n == 1 else tuple(float(x) for x in flat)
+                self._upload_one(prog, u["glsl"], u["glsl_type"], value)
+
+    @staticmethod
+    def _upload_one(prog, name: str, glsl_type: str, value) -> None:
+        if name not in prog:
+            return  # optimised away by the driver
+        member = prog[name]
+        n = getattr(member, "dimension", 1) * max(1, getattr(member, "array_length", 1))
+        flat = np.asarray(value, dtype="f8").reshape(-1)
+        if flat.size < n:  # a float3 parameter given as float4 (lights), or a short default
+            flat = np.concatenate([flat, np.zeros(n - flat.size)])
+        flat = flat[:n]
+        if glsl_type.startswith(("int", "ivec", "bool", "bvec", "uint", "uvec")):
+            member.value = int(flat[0]) if n == 1 else tuple(int(x) for x in flat)
+        else:
+            member.value = float(flat[0]) if n == 1 else tuple(float(x) for x in flat)
 
     # ------------------------------------------------------------------ targets and framebuffers
 

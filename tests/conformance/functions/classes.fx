@@ -4,7 +4,6 @@
 // "Interfaces and Classes in Effects": an interface instance is initialised to a class instance,
 // or bound per pass with BindInterfaces.  fxc links every interface call statically, for the
 // compiled shader of each pass (no runtime dynamic linkage); structs may have methods too.
-// The class instances holding data are static: the harness sets no struct-typed parameters.
 #include "../conformance.fxh"
 
 interface IColor { float4 GetColor(float4 base); };
@@ -16,13 +15,20 @@ class Offset : IColor {
     float4 offset;
     float4 GetColor(float4 base) { return base + this.offset; }
 };
+class Tinted : IColor {
+    float3 tint;
+    float amount;
+    float2 unused;
+    float4 GetColor(float4 base) { return float4(base.xyz * tint, base.w + amount); }
+};
 class Constant : IColor {
     float4 GetColor(float4 base) { return float4(9, 8, 7, 6); }
 };
 
 float4 V = {1, 2, 3, 4};
-static Scaled g_scaled = {2, 3, 4, 5};
-static Offset g_offset = {10, 20, 30, 40};
+Scaled g_scaled = {2, 3, 4, 5};
+Offset g_offset = {10, 20, 30, 40};
+Tinted g_tinted = {0.5, 2, 4, 100, 7, 8};
 Constant g_constant;
 IColor g_color;
 IColor g_default = g_offset;
@@ -50,6 +56,9 @@ technique InterfaceBoundScaled < float4 Expected = {2, 6, 12, 20}; > {
 technique InterfaceBoundOffset < float4 Expected = {11, 22, 33, 44}; > {
     pass { SetVertexShader(CompileShader(vs_5_0, QuadVS4()));
            SetPixelShader(BindInterfaces(CompileShader(ps_5_0, InterfaceCall()), g_offset)); } }
+technique InterfaceBoundPackedFields < float4 Expected = {0.5, 4, 12, 104}; > {
+    pass { SetVertexShader(CompileShader(vs_5_0, QuadVS4()));
+           SetPixelShader(BindInterfaces(CompileShader(ps_5_0, InterfaceCall()), g_tinted)); } }
 technique InterfaceBoundFieldless < float4 Expected = {9, 8, 7, 6}; > {
     pass { SetVertexShader(CompileShader(vs_5_0, QuadVS4()));
            SetPixelShader(BindInterfaces(CompileShader(ps_5_0, InterfaceCall()), g_constant)); } }
