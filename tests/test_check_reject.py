@@ -1550,6 +1550,11 @@ CASES = [
      "t.fx:1:20: error: method 'Get' of class 'C' has no body: fxc takes methods defined inside their class [unsupported]\n"
      'class C { float v; float Get(); };\n'
      '                   ^~~~~~~~~~~~\n'),
+    ('method_named_like_field',
+     'struct S { float v; float v() { return 1; } };',
+     "t.fx:1:21: error: 'v' is already a field of struct 'S' [redefinition]\n"
+     'struct S { float v; float v() { return 1; } };\n'
+     '                    ^~~~~~~~~~~~~~~~~~~~~~~\n'),
 ]
 
 

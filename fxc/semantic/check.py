@@ -357,6 +357,8 @@ class Checker:
             if "static" in m.modifiers:
                 self.error("unsupported", f"static method '{m.name}' of {s.kind} '{s.name}': fxc supports methods "
                            "called on an object only; make it a global function", m.span)
+            elif st.field(m.name) is not None:
+                self.error("redefinition", f"'{m.name}' is already a field of {s.kind} '{s.name}'", m.span)
             else:
                 methods.append(m)
         for m in methods:  # every signature first: a method may call one declared after it
