@@ -1,1 +1,5 @@
 """Back ends: GLSL dialects, SPIR-V through glslang, reflection."""
+
+# The file extension of each stage's GLSL: glslang knows the stage by it, and `fxc compile` names
+# its files with it (`.spv` after it for SPIR-V).
+STAGE_EXT = {"vs": "vert", "gs": "geom", "ps": "frag"}

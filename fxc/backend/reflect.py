@@ -11,7 +11,7 @@ from ..lower.program import StageProgram
 from ..semantic.fixed_function import VERTEX_DEFAULTS
 from .names import glsl_name
 
-STAGE_NAMES = {"vs": "vertex", "ps": "pixel"}
+STAGE_NAMES = {"vs": "vertex", "gs": "geometry", "ps": "pixel"}
 SCHEMA_VERSION = 1
 
 
@@ -185,8 +185,13 @@ def pass_json(effect: Effect, programs: dict[str, StageProgram], target: str, fi
             for a in accs:
                 outputs.append({"semantic": a.semantic, "glsl": a.var.name if a.var else a.builtin,
                                 "location": a.var.location if a.var else None})
-    stages = {STAGE_NAMES[s]: {"file": files.get(s), "entry": p.entry.decl.name, "profile": p.profile}
-              for s, p in programs.items()}
+    stages = {}
+    for s, prog in programs.items():
+        stages[STAGE_NAMES[s]] = {"file": files.get(s), "entry": prog.entry.decl.name, "profile": prog.profile}
+        g = prog.geometry
+        if g is not None:  # the primitive a draw must feed the geometry shader, and what it makes
+            stages[STAGE_NAMES[s]].update({"input": g.input, "output": g.output, "max_vertices": g.max_vertices,
+                                           "invocations": g.invocations or 1})
     if vs is not None and vs.fixed_function is not None:
         stages["vertex"].update(fixed_function=True, transforms=[_transform_json(effect, t) for t in vs.fixed_function])
     return {"stages": stages,

@@ -83,6 +83,7 @@ class _Compiled:
         if not result.ok:
             raise RenderError(render_all(result.diags))
         self.path, self.effect, self.reflection = path, result.effect, result.reflection()
+        self.diagnostics = tuple(result.diags.items)   # the compile's warnings, for the CLI to print
         self.ctx = runner.ctx
         self.programs: dict[tuple[str, str], object] = {}
         self.sources = {(cp.technique, cp.name): dict(cp.sources) for cp in result.passes}
@@ -92,8 +93,9 @@ class _Compiled:
         try:
             for cp in result.passes:
                 try:
-                    self.programs[(cp.technique, cp.name)] = self.ctx.program(vertex_shader=cp.sources["vs"],
-                                                                              fragment_shader=cp.sources["ps"])
+                    self.programs[(cp.technique, cp.name)] = self.ctx.program(
+                        vertex_shader=cp.sources["vs"], geometry_shader=cp.sources.get("gs"),
+                        fragment_shader=cp.sources["ps"])
                 except Exception as e:  # moderngl raises the driver's log as a plain Exception
                     raise RenderError(f"{path}: technique '{cp.technique}', pass '{cp.name}': the GL driver "
                                       f"rejects the program:\n{e}") from None
@@ -131,6 +133,7 @@ class EffectRunner:
         self.main = _Compiled(self, self.path, options)
         self.effect = self.main.effect
         self.reflection = self.main.reflection
+        self.diagnostics = self.main.diagnostics
         self.scene_effect: _Compiled | None = None
         self.mesh = meshes.mesh(mesh) if isinstance(mesh, str) else mesh
         self.quad = meshes.fullscreen_quad()
@@ -579,6 +582,13 @@ class EffectRunner:
     def _draw_mesh(self, compiled: _Compiled, prog, mesh: meshes.Mesh, info: dict) -> None:
         import moderngl
 
+        # a geometry shader reads triangles (a mesh's, or the quad's strip) or points: each vertex once
+        primitive = info["stages"].get("geometry", {}).get("input", "triangles")
+        if primitive not in ("triangles", "points"):
+            self.warn(f"pass '{info['name']}': its geometry shader reads {primitive}, and the runtime draws "
+                      "triangles or points: nothing drawn")
+            return
+        points = primitive == "points"
         key = (id(prog), mesh.name)
         vao = compiled.vaos.get(key)
         if vao is None:
@@ -595,11 +605,15 @@ class EffectRunner:
                     continue
                 buf = self.ctx.buffer(np.ascontiguousarray(data, "f4").tobytes())
                 content.append((buf, f"{data.shape[1]}f", name))
-            index = self.ctx.buffer(mesh.indices.astype("u4").tobytes()) if mesh.indices is not None else None
+            index = self.ctx.buffer(mesh.indices.astype("u4").tobytes()) \
+                if mesh.indices is not None and not points else None
             vao = self.ctx.vertex_array(prog, content, index_buffer=index, index_element_size=4)
             vao.extra = [b for b, _, _ in content] + ([index] if index is not None else [])
             compiled.vaos[key] = vao
-        vao.render(moderngl.TRIANGLE_STRIP if mesh.primitive == "triangle_strip" else moderngl.TRIANGLES)
+        if points:
+            vao.render(moderngl.POINTS)
+        else:
+            vao.render(moderngl.TRIANGLE_STRIP if mesh.primitive == "triangle_strip" else moderngl.TRIANGLES)
 
 
 def _fixed_function_states(info: dict) -> set[str]:
