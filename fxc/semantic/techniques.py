@@ -423,8 +423,8 @@ class EffectBuilder:
         return [used[uid] for uid in sorted(used, key=lambda uid: order.get(uid, -1))]
 
     def bind_interfaces(self, stage: str, e: A.Call):
-        """`BindInterfaces(shader, instance, ...)`: the class instances, in order, for the interface
-        instances without an initial value that the shader calls through (declaration order)."""
+        """`BindInterfaces(shader, instance, ...)`: the class instances, in order, for the shader's
+        interface slots (interface_slots), as (slot name, class instance name) in the binding."""
         if not e.args:
             self.error("bad-shader", "BindInterfaces takes a shader and the class instances to bind: "
                        "BindInterfaces(CompileShader(ps_5_0, PS()), g_instance)", e.span)
@@ -453,9 +453,10 @@ class EffectBuilder:
             bound.append((v.name, inst.name))
         return replace(binding, interfaces=tuple(bound)), decl
 
-    def link_interfaces(self, stage: str, b, span) -> bool:
-        """Every interface instance the shader calls through has a class instance: from
-        BindInterfaces, else from its initial value (added to the binding here)."""
+    def link_interfaces(self, stage: str, b, span):
+        """(binding, decl) with every interface instance the shader calls through linked to a class
+        instance: from BindInterfaces, else from its initial value (added to the binding here); the
+        entry's uniform interface parameters were bound by `compile`.  _FAILED after an error."""
         binding, decl = b
         bound = dict(binding.interfaces)
         links = list(binding.interfaces)
