@@ -1,6 +1,7 @@
 """Lowering: the typed IR of an effect to one StageProgram per shader of a pass.
 
 The passes, in order:
+    0. interfaces  calls through interface instances to the methods of the bound classes
     1. specialise  bind the entry point's uniform parameters to the `compile` arguments
     2. collect     the functions, globals and struct types the stage reaches
     3. samplers    combined samplers for DX9 samplers and DX10 texture/sampler pairs
@@ -17,12 +18,14 @@ from dataclasses import replace
 from ..diagnostics import Note
 from ..effect import Effect, Pass, Technique
 from ..semantic import ir
+from ..semantic import types as T
 from .collect import BodyNodes, reachable_functions, structs_in_order, types_used, used_globals
 from .fixed_function import FixedVertexShader
 from .interface import geometry_interface, pixel_interface, vertex_interface
+from .interfaces import link_interfaces
 from .program import StageProgram
 from .samplers import collect_samplers
-from .specialise import specialise
+from .specialise import find_entry, specialise
 
 _ALPHA_FUNCS = {1: "never", 2: "<", 3: "==", 4: "<=", 5: ">", 6: "!=", 7: ">=", 8: "always"}
 
@@ -43,6 +46,8 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
     nodes = nodes if nodes is not None else BodyNodes()  # each body walked once
     globals_by_name = module.globals_by_name
     entry = specialise(module, binding, globals_by_name)
+    if binding.interfaces or any(isinstance(p.type, T.Interface) for p in find_entry(module, binding).decl.params):
+        module, entry = link_interfaces(module, entry, binding)
     functions = reachable_functions(module, entry, nodes)
     gvars = used_globals(functions, module, nodes)
     functions, gvars, init_types = _with_initialisers(module, functions, gvars, nodes)
@@ -170,4 +175,6 @@ def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:
         keys += [k for k in prog.samplers if k not in keys]
     for prog in programs.values():
         prog.pass_uniforms = shared
+        # a uniform block declares every parameter of the pass: the struct types of those too
+        prog.structs = structs_in_order([*prog.structs, *(v.type for v in shared)])
         prog.samplers = {k: replace(b, binding=keys.index(k)) for k, b in prog.samplers.items()}

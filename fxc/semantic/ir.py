@@ -199,6 +199,19 @@ class MethodCall(Expr):
     written: str | None = field(default=None, compare=False)  # how diagnostics name it when not a call: 'T[]'
 
 
+@dataclass(frozen=True)
+class InterfaceCall(Expr):
+    """`light.Shade(n)` on an interface instance: `decl` is the interface's prototype.  Lowering
+    replaces it, per compiled shader, by a Call of the method of the class bound to the instance
+    (fxc resolves interfaces statically; it has no runtime dynamic linkage)."""
+
+    obj: Expr
+    name: str
+    args: tuple[Expr, ...]
+    decl: FunctionDecl = field(compare=False, repr=False)
+    span: Span | None = _span()
+
+
 # --------------------------------------------------------------------------- statements
 
 

@@ -8,6 +8,7 @@ arguments) and handed to `entry.py`, which checks the entry points as a stage of
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from ..diagnostics import Note, closest
 from ..effect import Annotation, Effect, Parameter, Pass, Preshader, Ref, ScriptCommand, ShaderBinding, \
@@ -297,9 +298,13 @@ class EffectBuilder:
         if b is None:
             shaders.pop(stage, None)
             nulls.add(stage)
-        else:
-            shaders[stage] = b
-            nulls.discard(stage)
+            return
+        b = self.link_interfaces(stage, b, e.span)
+        if b is _FAILED:
+            nulls.add(stage + "-failed")
+            return
+        shaders[stage] = b
+        nulls.discard(stage)
 
     def state_call(self, s: A.StateCall, shaders, nulls, assigned) -> None:
         call = s.call
@@ -363,6 +368,8 @@ class EffectBuilder:
                 return self.compile(stage, e.args[0].id, inner.callee.id, inner.args, e.span)
             self.error("bad-shader", "CompileShader takes a profile and a call: CompileShader(vs_4_0, VS())", e.span)
             return _FAILED
+        if isinstance(e, A.Call) and isinstance(e.callee, A.Name) and e.callee.id.lower() == "bindinterfaces":
+            return self.bind_interfaces(stage, e)
         if isinstance(e, A.Call) and isinstance(e.callee, A.Name) and e.callee.id.lower().startswith("constructgswithso"):
             self.error("unsupported", "stream output (ConstructGSWithSO) is not supported", e.span)
             return _FAILED
@@ -376,6 +383,142 @@ class EffectBuilder:
         self.error("bad-shader", f"a {STAGE_NAMES[stage]} shader state takes 'compile {stage}_3_0 Function(...)', "
                    "a shader variable or NULL", e.span)
         return _FAILED
+
+    def interface_slots(self, binding: ShaderBinding, decl: ir.FunctionDecl) -> list[tuple[ir.Variable, dict]]:
+        """What BindInterfaces binds, in order: the entry point's interface parameters that are not
+        `uniform`, then the interface instances without an initial value it calls through (itself,
+        its callees, or a uniform interface parameter bound to one), in declaration order; each with
+        the calls made through it (for check_writes)."""
+        uses = dict((v.uid, (v, calls)) for v, calls in self.interface_uses(decl))
+        params = [(p, uses.pop(p.uid, (p, {}))[1]) for p in decl.params
+                  if isinstance(p.type, T.Interface) and "uniform" not in p.modifiers]
+        uniforms = [p for p in decl.params if "uniform" in p.modifiers]
+        for p, arg in zip(uniforms, binding.args):
+            if isinstance(p.type, T.Interface):
+                calls = uses.pop(p.uid, (p, {}))[1]
+                g = self.c.globals.lookup(arg.name)
+                if g.storage == "interface":
+                    uses.setdefault(g.uid, (g, {}))[1].update(calls)
+        order = self.module.global_order
+        globals_ = [uses[uid] for uid in sorted(uses, key=order.__getitem__)
+                    if uses[uid][0].uid not in self.c.interface_defaults]
+        return params + globals_
+
+    def interface_uses(self, decl: ir.FunctionDecl) -> list[tuple[ir.Variable, dict]]:
+        """The interface instances the function calls methods of, itself or through its callees,
+        in declaration order, each with one call of each of its methods called (by prototype uid)."""
+        by_uid = self.module.functions_by_uid
+        seen, stack, used = {decl.uid}, [decl.uid], {}
+        while stack:
+            fn = by_uid.get(stack.pop())
+            if fn is None:
+                continue
+            for n in ir.walk(fn.body):
+                if isinstance(n, ir.Call) and n.func.uid not in seen:
+                    seen.add(n.func.uid)
+                    stack.append(n.func.uid)
+                elif isinstance(n, ir.InterfaceCall):
+                    used.setdefault(n.obj.var.uid, (n.obj.var, {}))[1].setdefault(n.decl.uid, n)
+        order = self.module.global_order
+        return [used[uid] for uid in sorted(used, key=lambda uid: order.get(uid, -1))]
+
+    def bind_interfaces(self, stage: str, e: A.Call):
+        """`BindInterfaces(shader, instance, ...)`: the class instances, in order, for the shader's
+        interface slots (interface_slots), as (slot name, class instance name) in the binding."""
+        if not e.args:
+            self.error("bad-shader", "BindInterfaces takes a shader and the class instances to bind: "
+                       "BindInterfaces(CompileShader(ps_5_0, PS()), g_instance)", e.span)
+            return _FAILED
+        b = self.shader_value(stage, e.args[0])
+        if b is _FAILED or b is None:
+            if b is None:
+                self.error("bad-shader", "BindInterfaces needs a shader, not NULL", e.args[0].span)
+            return _FAILED
+        binding, decl = b
+        if binding.interfaces:
+            self.error("bad-shader", "this shader's interfaces are bound already", e.args[0].span)
+            return _FAILED
+        open_ = [v for v, _ in self.interface_slots(binding, decl)]
+        if len(e.args) - 1 != len(open_):
+            names = ", ".join(f"'{v.name}' ({v.type})" for v in open_) or "none"
+            self.error("bind-interfaces", f"'{binding.entry}' calls through {len(open_)} unbound interface "
+                       f"instance{'s' if len(open_) != 1 else ''} ({names}) but BindInterfaces gives "
+                       f"{len(e.args) - 1} class instance{'s' if len(e.args) != 2 else ''}", e.span)
+            return _FAILED
+        bound = []
+        for v, a in zip(open_, e.args[1:]):
+            inst = self.c.class_instance(a, v.type)
+            if inst is None:
+                return _FAILED
+            bound.append((v.name, inst.name))
+        return replace(binding, interfaces=tuple(bound)), decl
+
+    def link_interfaces(self, stage: str, b, span):
+        """(binding, decl) with every interface instance the shader calls through linked to a class
+        instance: from BindInterfaces, else from its initial value (added to the binding here); the
+        entry's uniform interface parameters were bound by `compile`.  _FAILED after an error."""
+        binding, decl = b
+        bound = dict(binding.interfaces)
+        links = list(binding.interfaces)
+        ok = True
+        uses = self.interface_uses(decl)
+        uniform_refs = {p.uid: self.c.globals.lookup(arg.name)
+                        for p, arg in zip([p for p in decl.params if "uniform" in p.modifiers], binding.args)
+                        if isinstance(p.type, T.Interface)}
+        for v, calls in list(uses):
+            g = uniform_refs.get(v.uid)
+            if g is not None:  # a uniform interface parameter: its class instance, or the instance it names
+                if g.storage == "interface":
+                    uses.append((g, calls))
+                else:
+                    ok = self.check_writes(v, g, calls) and ok
+        seen = set()
+        for v, calls in uses:
+            if v.uid in uniform_refs or v.uid in seen:
+                continue
+            seen.add(v.uid)
+            if v.name in bound:
+                ok = self.check_writes(v, self.c.globals.lookup(bound[v.name]), calls) and ok
+                continue
+            inst = self.c.interface_defaults.get(v.uid)
+            if inst is None and v.storage == "param":
+                self.error("bind-interfaces", f"the {STAGE_NAMES[stage]} shader '{binding.entry}' calls methods of its "
+                           f"interface parameter '{v.name}', which no class instance is bound to: bind one with "
+                           f"BindInterfaces(CompileShader(...), instance), or make it 'uniform' and give one in "
+                           "'compile'", span, Note(f"'{v.name}' is declared here", v.span))
+                ok = False
+            elif inst is None:
+                self.error("bind-interfaces", f"the {STAGE_NAMES[stage]} shader '{binding.entry}' calls methods of "
+                           f"interface instance '{v.name}', which no class instance is bound to: bind one with "
+                           f"BindInterfaces(CompileShader(...), instance) or give '{v.name}' an initial value",
+                           span, Note(f"'{v.name}' is declared here", v.span))
+                ok = False
+            else:
+                ok = self.check_writes(v, inst, calls) and ok
+                links.append((v.name, inst.name))
+        if ok and links and profile_model(binding.profile) < 5.0:
+            self.error("bind-interfaces", f"'{binding.entry}' calls through interface instance '{links[0][0]}': that is "
+                       f"dynamic linkage, which needs shader model 5 ({stage}_5_0), not {binding.profile}; a "
+                       "shader model 4 shader may only take uniform interface parameters bound to class instances "
+                       "in 'compile'", span)
+            ok = False
+        if ok and links != list(binding.interfaces):
+            b = (replace(binding, interfaces=tuple(links)), decl)
+        return b if ok else _FAILED
+
+    def check_writes(self, v: ir.Variable, inst: ir.Variable, calls) -> bool:
+        """A method that writes its fields cannot run on an effect parameter (a constant)."""
+        if inst.storage != "global":
+            return True
+        info = self.c.classes[inst.type.uid]
+        for call in calls.values():
+            impl = self.c.implementation(info, call.decl)
+            if impl is not None and impl.params and impl.params[0].direction == "inout":
+                self.error("bad-lvalue", f"'{v.name}.{call.name}' runs '{info.type}.{call.name}', which writes fields "
+                           f"of its object, and '{inst.name}' is a parameter of the effect (constant); bind a static "
+                           "class instance", call.span, Note(f"'{inst.name}' is declared here", inst.span))
+                return False
+        return True
 
     def shader_variable(self, stage: str, var: ir.Variable, e: A.Expr, index):
         """`VertexShader = vs;` or `(vsArray[i])`: the shader the variable's initialiser compiled."""
@@ -465,6 +608,18 @@ class EffectBuilder:
         values = []
         uniforms = [p for p in decl.params if "uniform" in p.modifiers]
         for (a, x), p in zip(bound_args, uniforms):
+            if isinstance(p.type, T.Interface):
+                # a class instance specialises the shader; an interface instance stays a dependency,
+                # linked to its initial value or to what BindInterfaces gives
+                sym = self.c.globals.lookup(a.id) if isinstance(a, A.Name) else None
+                if isinstance(sym, ir.Variable) and sym.type == p.type:
+                    values.append(Ref(sym.name))
+                    continue
+                inst = self.c.class_instance(a, p.type)
+                if inst is None:
+                    return _FAILED
+                values.append(Ref(inst.name))
+                continue
             if isinstance(x, ir.VarRef) and x.var.storage == "global":
                 if T.conversion_rank(x.type, p.type) is None:
                     self.error("bad-conversion", f"cannot bind '{x.var.name}' ('{x.type}') to uniform parameter "
