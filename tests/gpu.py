@@ -13,7 +13,14 @@ from fxc.conformance.gl import (Draw, GlslProgram, Renderer, SpirvProgram, Textu
 
 __all__ = ["context", "link", "render_quad", "render_textured", "gl", "has_gl_spirv", "render_spirv"]
 
-context = desktop_context
+
+
+def context():
+    """The desktop context, made current: moderngl and raw GL calls act on the current context,
+    and a test before (the runtime's own contexts) may have left another one current."""
+    ctx = desktop_context()
+    ctx.__enter__()
+    return ctx
 
 
 @functools.cache
