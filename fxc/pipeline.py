@@ -222,6 +222,7 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
     from .backend.dialects import DIALECTS
     from .backend.glsl import emit_stage
     from .lower import lower_pass, refused_stages
+    from .lower.resources import Refused
 
     result = CompileResult(checked.unit, checked.diags, checked.sources, checked.file, checked.module,
                            checked.effect, target)
@@ -244,7 +245,12 @@ def _compile(checked: CheckResult, target: str, technique: str | None = None,
                 refused_any = True
                 continue
             fixed = _fixed_function_vertex(checked, p, made) if p.fixed_vertex is not None else None
-            programs = lower_pass(checked.module, checked.effect, t, p, fixed)
+            try:
+                programs = lower_pass(checked.module, checked.effect, t, p, fixed)
+            except Refused as r:  # a function several passes use is refused once
+                if not any(d.code == r.code and d.message == r.message and d.span == r.span for d in checked.diags):
+                    checked.diags.error(r.code, r.message, r.span, *r.notes)
+                continue
             sources = {}
             for stage, prog in programs.items():
                 src = emit_stage(prog, dialect, checked.diags)

@@ -40,14 +40,28 @@ texture1D texture2D texture3D textureCube shadow1D shadow2D texture2DLod texture
 
 
 def glsl_name(name: str) -> str:
-    """A user identifier as GLSL may spell it.
+    """A user identifier as GLSL may spell it; a function fxc specialised for its resource
+    arguments (`blur<T0, S>`, fxc/lower/resources.py) as specialised_name spells it.
 
     Names GLSL reserves (keywords, built-ins, `gl_*`, any `__`) and names in fxc's own prefixes
     become `u_` + the name with every `_` written `1_`: no `__` is left, and the mapping is
     one-to-one (the `1` before each `_` can be taken away again), so two user names never meet.
     Names starting with `u_` are renamed too, so no name kept as it is looks like a renamed one:
     `input` -> `u_input`, `u_input` -> `u_u1_input`, `a__b` -> `u_a1_1_b`."""
+    if "<" in name:
+        return specialised_name(name)
     if name in GLSL_RESERVED or name.startswith("gl_") or "__" in name or \
             name.startswith(("fxc_", "a_", "v_", "o_", "u_")):
         return "u_" + name.replace("_", "1_")
     return name
+
+
+def specialised_name(name: str) -> str:
+    """`blur<T0, S>` (blur cloned for the texture T0 and the sampler S) as `fxc_2_blur_T0_S`: the
+    count of resources after `fxc_`.  No user name is spelt so (glsl_name renames user names that
+    start with `fxc_`), nor any other name fxc makes (none has a digit after `fxc_`); two clones
+    whose names come out alike are told apart as overloads are (stage.py's function_name)."""
+    base, _, args = name.partition("<")
+    parts = [a.strip() for a in args.rstrip(">").split(",")]
+    words = [base] + [p.replace("][", "_").replace("[", "_").replace("]", "") for p in parts]
+    return f"fxc_{len(parts)}_" + "_".join(words).replace("__", "_1_")

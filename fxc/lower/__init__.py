@@ -2,11 +2,14 @@
 
 The passes, in order:
     1. specialise  bind the entry point's uniform parameters to the `compile` arguments
-    2. collect     the functions, globals and struct types the stage reaches
-    3. samplers    combined samplers for DX9 samplers and DX10 texture/sampler pairs
-    4. interface   parameters and results as attributes, varyings and outputs, by semantic
-    5. states      pass states the shader must implement itself (AlphaTestEnable as a discard)
-    6. layout      one uniform list and sampler numbering shared by the pass's stages
+    2. resources   bind every texture and sampler to a global: functions taking DX10 resources
+                   cloned per combination of arguments, constant elements of resource arrays,
+                   local resources as the globals they stand for
+    3. collect     the functions, globals and struct types the stage reaches
+    4. samplers    combined samplers for DX9 samplers and DX10 texture/sampler pairs
+    5. interface   parameters and results as attributes, varyings and outputs, by semantic
+    6. states      pass states the shader must implement itself (AlphaTestEnable as a discard)
+    7. layout      one uniform list and sampler numbering shared by the pass's stages
 The GLSL emitter prints a StageProgram; nothing downstream looks at the checker.
 """
 
@@ -21,6 +24,7 @@ from .collect import BodyNodes, reachable_functions, structs_in_order, types_use
 from .fixed_function import FixedVertexShader
 from .interface import geometry_interface, pixel_interface, vertex_interface
 from .program import StageProgram
+from .resources import Resources
 from .samplers import collect_samplers
 from .specialise import specialise
 
@@ -39,11 +43,13 @@ def _alpha_test(p: Pass):
 
 def lower_stage(module: ir.Module, effect: Effect, binding,
                 vs_outputs: dict | None = None, p: Pass | None = None,
-                nodes: BodyNodes | None = None) -> StageProgram:
+                nodes: BodyNodes | None = None, resources: Resources | None = None) -> StageProgram:
+    """Raises resources.Refused for a texture or sampler that resolves to no one global."""
     nodes = nodes if nodes is not None else BodyNodes()  # each body walked once
+    resources = resources if resources is not None else Resources(module)
     globals_by_name = module.globals_by_name
-    entry = specialise(module, binding, globals_by_name)
-    functions = reachable_functions(module, entry, nodes)
+    entry = resources.entry(specialise(module, binding, globals_by_name))
+    functions = reachable_functions(module, entry, nodes, resources.functions)
     gvars = used_globals(functions, module, nodes)
     functions, gvars, init_types = _with_initialisers(module, functions, gvars, nodes)
     by_uid = module.globals_by_uid
@@ -128,21 +134,24 @@ def refused_stages(technique: Technique, p: Pass, dialect) -> list[tuple]:
 
 def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass,
                fixed: FixedVertexShader | None = None) -> dict[str, StageProgram]:
-    """fixed: the vertex shader fxc made for a pass that has none (Direct3D 9 fixed-function)."""
+    """fixed: the vertex shader fxc made for a pass that has none (Direct3D 9 fixed-function).
+    Raises resources.Refused (a located error) for a resource that resolves to no one global."""
     programs: dict[str, StageProgram] = {}
     nodes = BodyNodes()  # the stages share helper functions
+    res = Resources(module)  # and the elements of resource arrays, so that the layout sees each once
     vs = p.shader("vs")
     vs_outputs = {}
     if vs is not None or fixed is not None:
-        programs["vs"] = lower_stage(module, effect, vs, nodes=nodes) if vs is not None else fixed.program()
+        programs["vs"] = lower_stage(module, effect, vs, nodes=nodes, resources=res) if vs is not None \
+            else fixed.program()
         vs_outputs = _varyings_out(programs["vs"])
     gs = p.shader("gs")
     if gs is not None:  # reads the vertex shader's varyings, and the pixel shader reads its own
-        programs["gs"] = lower_stage(module, effect, gs, vs_outputs, nodes=nodes)
+        programs["gs"] = lower_stage(module, effect, gs, vs_outputs, nodes=nodes, resources=res)
         vs_outputs = _varyings_out(programs["gs"])
     ps = p.shader("ps")
     if ps is not None:
-        programs["ps"] = lower_stage(module, effect, ps, vs_outputs, p, nodes)
+        programs["ps"] = lower_stage(module, effect, ps, vs_outputs, p, nodes, res)
     last = programs.get("gs") or programs.get("vs")
     if last is not None:
         last.converts_clip_space = True

@@ -28,11 +28,12 @@ def _walker(nodes: BodyNodes | None):
     return nodes if nodes is not None else (lambda fn: ir.walk(fn.body))
 
 
-def reachable_functions(module: ir.Module, entry: ir.Function,
-                        nodes: BodyNodes | None = None) -> list[ir.Function]:
-    """Functions the entry calls, in an order where every callee comes before its callers."""
+def reachable_functions(module: ir.Module, entry: ir.Function, nodes: BodyNodes | None = None,
+                        rewritten: dict[int, ir.Function] | None = None) -> list[ir.Function]:
+    """Functions the entry calls, in an order where every callee comes before its callers;
+    rewritten: functions by uid as the resources pass made them (clones among them)."""
     nodes = _walker(nodes)
-    by_uid = module.functions_by_uid
+    module_fns, rewritten = module.functions_by_uid, rewritten or {}
     order: list[ir.Function] = []
     state: dict[int, int] = {}
     stack = [(entry, iter(_callees(entry, nodes)))]
@@ -45,7 +46,7 @@ def reachable_functions(module: ir.Module, entry: ir.Function,
             state[fn.decl.uid] = 2
             order.append(fn)
             continue
-        target = by_uid.get(callee.uid)
+        target = rewritten.get(callee.uid) or module_fns.get(callee.uid)
         if target is not None and not state.get(callee.uid):
             state[callee.uid] = 1
             stack.append((target, iter(_callees(target, nodes))))

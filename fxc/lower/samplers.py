@@ -35,6 +35,12 @@ def _prefix(texture_type: T.Type | None) -> str:
     return ""
 
 
+def _base_name(var: ir.Variable) -> str:
+    """A name for a combined sampler of var: an element of a resource array (resources.py names
+    it `Layers[2]`) as `Layers_2`."""
+    return var.name.replace("][", "_").replace("[", "_").replace("]", "")
+
+
 def _texture_of_sampler(effect: Effect, name: str) -> str | None:
     p = effect.parameter(name)
     if p is None:
@@ -94,7 +100,10 @@ def collect_samplers(functions: list[ir.Function], effect: Effect, globals_by_na
                     continue
                 dim = _TEXTURE_DIM.get(n.obj.type.dim, "2D")
                 shadow = "Shadow" if n.name.startswith("SampleCmp") else ""
-                name = pair_name(f"{tvar.name}_{svar.name}") if svar else tvar.name
+                if svar is not None:
+                    name = pair_name(f"{_base_name(tvar)}_{_base_name(svar)}")
+                else:  # the texture's own name, or one made for an element of an array
+                    name = tvar.name if tvar.name == _base_name(tvar) else pair_name(_base_name(tvar))
                 out[key] = SamplerBinding(name, f"{_prefix(n.obj.type)}sampler{dim}{shadow}",
                                           svar.name if svar else None, tvar.name, len(out), levels,
                                           _lod_bias(effect, svar.name if svar else None))

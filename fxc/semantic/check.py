@@ -25,6 +25,11 @@ from .values import scalar_cast
 
 _uid = itertools.count(1)
 
+
+def fresh_uid() -> int:
+    """A uid no symbol the checker made has: for symbols lowering makes (specialised functions)."""
+    return next(_uid)
+
 # The most scalar components an array type may have.  Far above what any shader model can hold,
 # and low enough that a value of the type (a cast of 0, an initialiser) can be built: an input
 # declaring `(float[2147483647])0` ends in a diagnostic, not in a compile that never ends.
@@ -606,7 +611,7 @@ class Checker:
         if t is None:
             self.unusable.add(dec.name)
             return None
-        if isinstance(t, (T.Texture, T.Sampler)) or isinstance(t, T.Object):
+        if isinstance(t, T.Object):
             self.error("bad-local", f"'{t}' variables must be global", dec.span)
             return None
         if dec.annotations is not None:

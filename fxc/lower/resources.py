@@ -1,0 +1,254 @@
+"""Pass 2: every texture and sampler a stage reads bound to the global it is.
+
+GLSL (in the dialects fxc writes) has combined samplers only, one per (texture, SamplerState)
+pair a stage reads (samplers.py), and no texture values.  HLSL resolves each resource an
+expression names to one declared resource when it compiles, and so does this pass:
+
+- a function taking Direct3D 10 textures or sampler states is cloned for each combination of
+  globals it is called with (transitively: a clone passes them on to the functions it calls), the
+  clone reading those globals instead of its parameters;
+- an element of a global array of textures or samplers, indexed by a constant, is a global of its
+  own (`Layers[2]`): Direct3D binds each element to a register of its own;
+- a local texture or sampler is another name for the global it is initialised (or assigned) from.
+
+What does not resolve to one declared resource (an index known only at run time, a resource
+chosen by `?:`, returned, or an out parameter) is refused at its location, saying why.  DX9
+sampler parameters stay GLSL sampler parameters, as GLSL has them (glsl.py).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import replace
+
+from ..diagnostics import Note
+from ..semantic import ir
+from ..semantic import types as T
+from ..semantic.check import fresh_uid
+from ..semantic.fold import NotConstant, fold
+
+
+class Refused(Exception):
+    """A resource this pass cannot bind to a global: reported as a located error."""
+
+    def __init__(self, code: str, message: str, span, *notes: Note):
+        super().__init__(message)
+        self.code, self.message, self.span, self.notes = code, message, span, notes
+
+
+def _leaf(t: T.Type) -> T.Type:
+    while isinstance(t, T.Array):
+        t = t.element
+    return t
+
+
+def is_resource(t: T.Type) -> bool:
+    """A texture or sampler, or an array of them (DX9 samplers too: GLSL has no local samplers)."""
+    return isinstance(_leaf(t), (T.Texture, T.Sampler))
+
+
+def is_bound(t: T.Type) -> bool:
+    """A parameter type the pass binds by cloning: Direct3D 10 textures and sampler states, and
+    arrays of them.  (A DX9 sampler is a GLSL sampler parameter.)"""
+    leaf = _leaf(t)
+    return isinstance(leaf, T.Texture) or (isinstance(leaf, T.Sampler) and leaf.is_dx10)
+
+
+def _what(t: T.Type) -> str:
+    leaf = _leaf(t)
+    return "a texture" if isinstance(leaf, T.Texture) else "a sampler"
+
+
+_RESOLVES = "HLSL resolves each texture and sampler to one declared resource when it compiles"
+
+
+class Resources:
+    """The clones and array elements made for one pass, shared by its stages (so that the pass's
+    sampler layout sees one element variable for `Layers[2]`, whichever stage reads it)."""
+
+    def __init__(self, module: ir.Module):
+        self.module = module
+        self.functions: dict[int, ir.Function] = {}   # uid -> the function as rewritten (clones too)
+        self._clones: dict[tuple, ir.FunctionDecl] = {}
+        self._plain: dict[int, ir.Function] = {}
+        self._elements: dict[tuple[int, int], ir.Variable] = {}
+        self._consts = {g.var.uid: g.value for g in module.globals
+                        if g.var.storage == "const" and g.value is not None}
+
+    def entry(self, fn: ir.Function) -> ir.Function:
+        """The entry point with its resources bound; self.functions has what it calls."""
+        return ir.Function(fn.decl, _Body(self, {}).block(fn.body, 0))
+
+    # -------------------------------------------------------------- functions
+
+    def call(self, call: ir.Call) -> ir.Call:
+        callee = self.module.functions_by_uid.get(call.func.uid)
+        if callee is None:
+            return call
+        decl = callee.decl
+        if is_bound(decl.return_type):
+            raise Refused("unsupported", f"'{decl.name}' returns {_what(decl.return_type)} ('{decl.return_type}'): "
+                          f"fxc does not resolve a resource a function returns; pass the texture or sampler "
+                          f"to the functions that read it instead", call.span,
+                          Note(f"'{decl.name}' is declared here", decl.span))
+        bound = [k for k, p in enumerate(decl.params) if is_bound(p.type)]
+        if not bound:
+            if callee.decl.uid not in self._plain:
+                body = _Body(self, {}).block(callee.body, 0)
+                fn = callee if body is callee.body else ir.Function(decl, body)
+                self._plain[decl.uid] = fn
+                self.functions[decl.uid] = fn
+            return call
+        args = []
+        for k in bound:
+            p, a = decl.params[k], call.args[k]
+            if not (isinstance(a, ir.VarRef) and a.var.storage == "global"):
+                raise Refused("unsupported", f"the {_what(p.type)[2:]} passed to '{decl.name}' as '{p.name}' "
+                              f"must name one declared resource: {_RESOLVES}", a.span)
+            args.append(a.var)
+        key = (decl.uid, tuple(v.uid for v in args))
+        clone = self._clones.get(key)
+        if clone is None:
+            clone = self._clones[key] = replace(
+                decl, name=f"{decl.name}<{', '.join(v.name for v in args)}>", uid=fresh_uid(),
+                params=tuple(p for k, p in enumerate(decl.params) if k not in bound))
+            env = {decl.params[k].uid: v for k, v in zip(bound, args)}
+            self.functions[clone.uid] = ir.Function(clone, _Body(self, env).block(callee.body, 0))
+        return replace(call, func=clone, args=tuple(a for k, a in enumerate(call.args) if k not in bound))
+
+    # -------------------------------------------------------------- array elements
+
+    def element(self, e: ir.Index) -> ir.VarRef:
+        """`A[k]` of a global array of resources: the element's own variable, for a constant k."""
+        array = e.base.var
+        try:
+            k = fold(e.index, self._consts)
+        except NotConstant:
+            k = None
+        if not isinstance(k, int) or isinstance(k, bool):
+            raise Refused("bad-index", f"the index of '{array.name}[...]' must be a constant: up to shader "
+                          f"model 5.0, HLSL resolves each element of a resource array it reads when it compiles "
+                          f"(run-time indices are shader model 5.1, which fxc does not compile); write a literal "
+                          f"or a constant, or unroll the loop by hand",
+                          e.index.span or e.span, Note(f"'{array.name}' is declared here", array.span))
+        size = array.type.size
+        if not 0 <= k < size:
+            raise Refused("bad-index", f"index {k} is out of range for '{array.name}', an array of {size}",
+                          e.index.span or e.span, Note(f"'{array.name}' is declared here", array.span))
+        var = self._elements.get((array.uid, k))
+        if var is None:
+            var = self._elements[(array.uid, k)] = replace(
+                array, name=f"{array.name}[{k}]", type=array.type.element, uid=fresh_uid())
+        return ir.VarRef(var.type, var, span=e.span)
+
+
+def _in_only(call: ir.Call) -> None:
+    decl = call.func
+    for p, a in zip(decl.params, call.args):
+        if p.direction != "in" and is_bound(p.type):
+            raise Refused("unsupported", f"parameter '{p.name}' of '{decl.name}' is an {p.direction} "
+                          f"'{p.type}': fxc does not resolve a resource a function hands back to its "
+                          f"caller; make it an in parameter", a.span, Note(f"'{p.name}' is declared here", p.span))
+
+
+class _Body:
+    """One function body rewritten under an environment: variable uid -> the global it stands for
+    (None: a local resource not assigned yet)."""
+
+    def __init__(self, res: Resources, env: dict[int, ir.Variable | None]):
+        self.res = res
+        self.env = env
+        self.depth: dict[int, int] = {}   # local resource uid -> the nesting where it is declared
+
+    def block(self, b: ir.Block, depth: int) -> ir.Block:
+        stmts = self.stmts(b.stmts, depth)
+        same = len(stmts) == len(b.stmts) and all(x is y for x, y in zip(stmts, b.stmts))
+        return b if same else replace(b, stmts=stmts)
+
+    def stmts(self, items: tuple, depth: int) -> tuple:
+        out = []
+        for s in items:
+            s = self.stmt(s, depth)
+            if s is not None:
+                out.append(s)
+        return tuple(out)
+
+    def stmt(self, s: ir.Stmt, depth: int) -> ir.Stmt | None:
+        if isinstance(s, ir.Local) and is_resource(s.var.type):
+            return self.local(s, depth)
+        if isinstance(s, ir.ExprStmt) and isinstance(s.expr, ir.Assign) and isinstance(s.expr.target, ir.VarRef) \
+                and s.expr.target.var.uid in self.depth:
+            return self.assign(s.expr, depth)
+        if isinstance(s, ir.Block):   # straight on: no new nesting
+            return self.block(s, depth)
+        changes = {}
+        for f in dataclasses.fields(s):
+            v = getattr(s, f.name)
+            if isinstance(v, ir.Block):
+                nv = self.block(v, depth + 1)
+            elif isinstance(v, ir.Stmt):
+                nv = self.stmt(v, depth + 1) or ir.Block((), span=getattr(v, "span", None))
+            elif isinstance(v, ir.Expr):
+                nv = self.expr(v)
+            elif isinstance(v, tuple) and v and isinstance(v[0], ir.Case):
+                nv = tuple(replace(c, body=self.stmts(c.body, depth + 1)) for c in v)
+            elif isinstance(v, tuple) and v and isinstance(v[0], ir.Stmt):
+                nv = self.stmts(v, depth + 1)
+            else:
+                continue
+            if nv is not v:
+                changes[f.name] = nv
+        return replace(s, **changes) if changes else s
+
+    def local(self, s: ir.Local, depth: int) -> None:
+        """`Texture2D t = T0;`: t stands for T0 from here on; the declaration goes."""
+        v = s.var
+        if isinstance(v.type, T.Array):
+            raise Refused("unsupported", f"local arrays of textures or samplers ('{v.type} {v.name}') are not "
+                          f"supported by fxc; declare the array global", s.span)
+        self.depth[v.uid] = depth
+        self.env[v.uid] = None if s.init is None else self.resolved(self.expr(s.init), v, s.init.span)
+        return None
+
+    def assign(self, e: ir.Assign, depth: int) -> None:
+        v = e.target.var
+        if depth != self.depth[v.uid]:
+            raise Refused("unsupported", f"'{v.name}' is assigned in a branch or a loop: which resource it "
+                          f"stands for would be known only at run time, and {_RESOLVES}; assign it in the "
+                          f"block that declares it", e.span,
+                          Note(f"'{v.name}' is declared here", v.span))
+        self.env[v.uid] = self.resolved(self.expr(e.value), v, e.value.span)
+        return None
+
+    def resolved(self, x: ir.Expr, v: ir.Variable, span) -> ir.Variable:
+        if isinstance(x, ir.VarRef) and (x.var.storage == "global" or not is_bound(x.var.type)):
+            return x.var
+        raise Refused("unsupported", f"'{v.name}' must stand for one declared resource: {_RESOLVES}", span)
+
+    def expr(self, e: ir.Expr) -> ir.Expr:
+        for n in ir.walk(e):   # before the arguments are resolved (an out argument is not read)
+            if isinstance(n, ir.Call):
+                _in_only(n)
+        return ir.transform(e, self.node)
+
+    def node(self, n: ir.Expr):
+        if isinstance(n, ir.VarRef) and n.var.uid in self.env:
+            v = self.env[n.var.uid]
+            if v is None:
+                raise Refused("unsupported", f"'{n.var.name}' is read before a resource is assigned to it",
+                              n.span, Note(f"'{n.var.name}' is declared here", n.var.span))
+            return ir.VarRef(v.type, v, span=n.span)
+        if isinstance(n, ir.Call):
+            return self.res.call(n)
+        if not is_bound(n.type):
+            return None
+        if isinstance(n, ir.Index) and isinstance(n.base, ir.VarRef) and n.base.var.storage == "global":
+            return self.res.element(n)
+        if isinstance(n, ir.Assign):
+            raise Refused("unsupported", f"{_what(n.type)} ('{n.type}') can be assigned only to a local "
+                          f"variable, in a statement of its own: {_RESOLVES}", n.span)
+        if isinstance(n, (ir.Conditional, ir.Comma)):
+            raise Refused("unsupported", f"{_what(n.type)} chosen at run time ('{n.type}' from "
+                          f"{'?:' if isinstance(n, ir.Conditional) else 'a comma expression'}) is not supported: "
+                          f"{_RESOLVES}", n.span)
+        return None
