@@ -102,7 +102,8 @@ def sampler_bindings(reflection: dict, technique: str, pass_name: str) -> list[S
     out = []
     for s in rpass.get("samplers", []):
         unit = s["unit"] if "unit" in s else s["binding"]
-        dx10 = types.get(s["sampler"], "").startswith("Sampler") if s["sampler"] else True
+        # an element of an array of samplers (`Samplers[1]`) has the array's type
+        dx10 = types.get(s["sampler"].split("[", 1)[0], "").startswith("Sampler") if s["sampler"] else True
         out.append(SamplerInfo(s["sampler"], s["texture"],
                                TextureBinding(unit, s["glsl_type"], s["states"], dx10, s["glsl"],
                                               levels=s.get("levels"), one_d_as_2d=s.get("texture_1d_as_2d", False))))

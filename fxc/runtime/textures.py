@@ -163,7 +163,8 @@ class TextureStore:
         """The moderngl Sampler for a reflection sampler entry (cached per sampler parameter)."""
         key = (entry.get("sampler") or entry["glsl"], "Shadow" in entry["glsl_type"])
         if key not in self._samplers:
-            param = self.effect.parameter(entry["sampler"]) if entry.get("sampler") else None
+            # an element of an array of samplers (`Samplers[1]`) has the array's type
+            param = self.effect.parameter(entry["sampler"].split("[", 1)[0]) if entry.get("sampler") else None
             states = [self._resolved(entry, s) for s in entry["states"]]
             sampler, warnings = build_sampler(self.ctx, {**entry, "states": states},
                                               is_dx10(str(param.type) if param else None))

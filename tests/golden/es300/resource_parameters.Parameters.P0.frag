@@ -1,0 +1,67 @@
+#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+precision highp samplerCube;
+precision highp sampler2DShadow;
+precision highp sampler2DArray;
+
+uniform sampler2D Layers_0_Samplers_0;
+uniform sampler2D Layers_0;
+uniform int fxc_levels_Layers_0;
+uniform sampler2DShadow T0_Shadow;
+uniform sampler2D Layers_1_Samplers_1;
+uniform sampler2D T1_Point;
+uniform sampler2D T0_S;
+uniform sampler2D Layers_2_S;
+
+in vec4 v_TEXCOORD0;
+layout(location = 0) out vec4 o_COLOR0;
+
+vec4 fxc_2_blur_Layers_0_Samplers_0(vec2 uv)
+{
+    return texture(Layers_0_Samplers_0, uv) * vec4(0.5) + texture(Layers_0_Samplers_0, uv + vec2(0.01)) * vec4(0.5);
+}
+
+vec4 fxc_2_both_Layers_0_Samplers_0(vec2 uv)
+{
+    uint w;
+    uint h;
+    uint levels;
+    (w = uint(textureSize(Layers_0, int(0u)).x), h = uint(textureSize(Layers_0, int(0u)).y), levels = uint(fxc_levels_Layers_0));
+    return fxc_2_blur_Layers_0_Samplers_0(uv) + texelFetch(Layers_0, ivec2(uvec2(1, 2)), 0) + texelFetch(Layers_0, ivec2(uvec2(0, 0)), int(1u)) + textureLod(Layers_0_Samplers_0, uv, 1.0) + vec4(w, h, levels, 0);
+}
+
+float fxc_2_shade_T0_Shadow(vec3 p)
+{
+    return textureLod(T0_Shadow, vec3(p.xy, p.z), 0.0);
+}
+
+vec4 fxc_1_layer_Layers(vec2 uv)
+{
+    return texture(Layers_1_Samplers_1, uv);
+}
+
+vec4 fxc_2_blur_T1_Point(vec2 uv)
+{
+    return texture(T1_Point, uv) * vec4(0.5) + texture(T1_Point, uv + vec2(0.01)) * vec4(0.5);
+}
+
+vec4 fxc_2_blur_T0_S(vec2 uv)
+{
+    return texture(T0_S, uv) * vec4(0.5) + texture(T0_S, uv + vec2(0.01)) * vec4(0.5);
+}
+
+vec4 PS(vec2 uv)
+{
+    return fxc_2_blur_T0_S(uv) + fxc_2_blur_T1_Point(uv) + texture(Layers_2_S, uv) + fxc_1_layer_Layers(uv) + vec4(fxc_2_shade_T0_Shadow(vec3(uv, 0.5))) + fxc_2_both_Layers_0_Samplers_0(uv);
+}
+
+void main()
+{
+    vec2 fxc_uv;
+    fxc_uv = v_TEXCOORD0.xy;
+    vec4 fxc_result = PS(fxc_uv);
+    o_COLOR0 = fxc_result;
+}
