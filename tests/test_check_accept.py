@@ -663,6 +663,17 @@ def test_texture_methods_in_a_dx10_pixel_shader():
                 "SetPixelShader(CompileShader(ps_4_0, PS())); } }")
 
 
+def test_local_resource_variables():
+    """HLSL takes a local texture or sampler that stands for a global (lowering resolves it:
+    fxc/lower/resources.py); its methods read through it."""
+    r = check_clean("Texture2D g; SamplerState gs;\n"
+                    "float4 f(float2 uv) { Texture2D t = g; SamplerState s; s = gs; return t.Sample(s, uv); }")
+    body = function(r, "f").body.stmts
+    assert [type(x).__name__ for x in body] == ["Local", "Local", "ExprStmt", "Return"]
+    assert str(body[0].var.type) == "Texture2D" and body[0].var.storage == "local"
+    assert isinstance(body[3].value, ir.MethodCall) and body[3].value.obj.var is body[0].var
+
+
 def test_samplelevel_in_a_dx10_vertex_shader():
     check_clean("Texture2D t; SamplerState s;\n"
                 "float4 VS(float4 p : POSITION) : SV_Position { return p + t.SampleLevel(s, p.xy, 0); }\n"
