@@ -46,7 +46,7 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
                 nodes: BodyNodes | None = None, resources: Resources | None = None) -> StageProgram:
     """Raises resources.Refused for a texture or sampler that resolves to no one global."""
     nodes = nodes if nodes is not None else BodyNodes()  # each body walked once
-    resources = resources if resources is not None else Resources(module)
+    resources = resources if resources is not None else Resources(module, nodes)
     globals_by_name = module.globals_by_name
     entry = resources.entry(specialise(module, binding, globals_by_name))
     functions = reachable_functions(module, entry, nodes, resources.functions)
@@ -138,7 +138,7 @@ def lower_pass(module: ir.Module, effect: Effect, technique: Technique, p: Pass,
     Raises resources.Refused (a located error) for a resource that resolves to no one global."""
     programs: dict[str, StageProgram] = {}
     nodes = BodyNodes()  # the stages share helper functions
-    res = Resources(module)  # and the elements of resource arrays, so that the layout sees each once
+    res = Resources(module, nodes)  # and the elements of resource arrays, so that the layout sees each once
     vs = p.shader("vs")
     vs_outputs = {}
     if vs is not None or fixed is not None:

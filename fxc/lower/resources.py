@@ -66,8 +66,10 @@ class Resources:
     """The clones and array elements made for one pass, shared by its stages (so that the pass's
     sampler layout sees one element variable for `Layers[2]`, whichever stage reads it)."""
 
-    def __init__(self, module: ir.Module):
+    def __init__(self, module: ir.Module, nodes):
+        """nodes: the pass's collect.BodyNodes (the walks of the bodies, shared)."""
         self.module = module
+        self.nodes = nodes
         self.functions: dict[int, ir.Function] = {}   # uid -> the function as rewritten (clones too)
         self._clones: dict[tuple, ir.FunctionDecl] = {}
         self._plain: dict[int, ir.Function] = {}
@@ -77,7 +79,19 @@ class Resources:
 
     def entry(self, fn: ir.Function) -> ir.Function:
         """The entry point with its resources bound; self.functions has what it calls."""
-        return ir.Function(fn.decl, _Body(self, {}).block(fn.body, 0))
+        body = self.body(fn, {})
+        return fn if body is fn.body else ir.Function(fn.decl, body)
+
+    def body(self, fn: ir.Function, env: dict) -> ir.Block:
+        """fn's body with its resources bound; the same body where there is nothing to bind (most
+        functions: only the calls are looked at, for what their callees bind)."""
+        nodes = self.nodes(fn)
+        if not env and not any(_touched(n) for n in nodes):
+            for n in nodes:
+                if isinstance(n, ir.Call):
+                    self.call(n)
+            return fn.body
+        return _Body(self, env).block(fn.body, 0)
 
     # -------------------------------------------------------------- functions
 
@@ -94,10 +108,10 @@ class Resources:
         bound = [k for k, p in enumerate(decl.params) if is_bound(p.type)]
         if not bound:
             if callee.decl.uid not in self._plain:
-                body = _Body(self, {}).block(callee.body, 0)
+                self._plain[decl.uid] = callee   # (a call of itself would find it: no recursion in HLSL)
+                body = self.body(callee, {})
                 fn = callee if body is callee.body else ir.Function(decl, body)
-                self._plain[decl.uid] = fn
-                self.functions[decl.uid] = fn
+                self._plain[decl.uid] = self.functions[decl.uid] = fn
             return call
         args = []
         for k in bound:
@@ -113,7 +127,7 @@ class Resources:
                 decl, name=f"{decl.name}<{', '.join(v.name for v in args)}>", uid=fresh_uid(),
                 params=tuple(p for k, p in enumerate(decl.params) if k not in bound))
             env = {decl.params[k].uid: v for k, v in zip(bound, args)}
-            self.functions[clone.uid] = ir.Function(clone, _Body(self, env).block(callee.body, 0))
+            self.functions[clone.uid] = ir.Function(clone, self.body(callee, env))
         return replace(call, func=clone, args=tuple(a for k, a in enumerate(call.args) if k not in bound))
 
     # -------------------------------------------------------------- array elements
@@ -140,6 +154,15 @@ class Resources:
             var = self._elements[(array.uid, k)] = replace(
                 array, name=f"{array.name}[{k}]", type=array.type.element, uid=fresh_uid())
         return ir.VarRef(var.type, var, span=e.span)
+
+
+def _touched(n) -> bool:
+    """Whether the pass rewrites node n (in a function without bound parameters)."""
+    if isinstance(n, ir.Local):
+        return is_resource(n.var.type)
+    if isinstance(n, ir.Call):
+        return is_bound(n.func.return_type) or any(is_bound(p.type) for p in n.func.params)
+    return isinstance(n, (ir.Index, ir.Assign, ir.Conditional, ir.Comma)) and is_bound(n.type)
 
 
 def _in_only(call: ir.Call) -> None:
