@@ -37,16 +37,25 @@ REFUSED = [
      'float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Layers[Dyn].Sample(S, uv); }',
      "t.fx:3:62: error: the index of 'Layers[...]' must be a constant: up to shader model 5.0, HLSL resolves "
      "each element of a resource array it reads when it compiles (run-time indices are shader model 5.1, "
-     "which fxc does not compile); write a literal or a constant, or unroll the loop by hand [bad-index]\n"
+     "which fxc does not compile); write a literal or a constant (the counter of a `for` loop with constant "
+     "bounds is one: the loop is unrolled) [bad-index]\n"
      'float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Layers[Dyn].Sample(S, uv); }\n'
      '                                                             ^~~\n'
      "t.fx:1:55: note: 'Layers' is declared here\n"
      'Texture2D T0; Texture2D T1; SamplerState S; Texture2D Layers[3]; int Dyn;\n'
      '                                                      ^~~~~~~~~\n'),
-    ('loop_index',
-     'float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; for (int i = 0; i < 3; i++) '
+    ('loop_to_a_run_time_bound',
+     'float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; for (int i = 0; i < Dyn; i++) '
      'a += Layers[i].Sample(S, uv); return a; }',
-     "t.fx:3:102: error: the index of 'Layers[...]' must be a constant"),
+     "t.fx:3:104: error: the index of 'Layers[...]' must be a constant"),
+    ('loop_with_break',
+     'float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; for (int i = 0; i < 3; i++) '
+     '{ a += Layers[i].Sample(S, uv); if (a.x > 1) break; } return a; }',
+     "t.fx:3:104: error: the index of 'Layers[...]' must be a constant"),
+    ('loop_counter_written',
+     'float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; for (int i = 0; i < 3; i++) '
+     '{ a += Layers[i].Sample(S, uv); i += 1; } return a; }',
+     "t.fx:3:104: error: the index of 'Layers[...]' must be a constant"),
     ('index_in_a_parameter',
      'float4 f(Texture2D all[3], int k, float2 uv) { return all[k].Sample(S, uv); }\n'
      'float4 PS(float2 uv : TEXCOORD0) : SV_Target { return f(Layers, 1, uv); }',
@@ -134,3 +143,17 @@ def test_dx9_sampler_parameters_stay_glsl_parameters():
     assert r.ok, render_all(r.diags)
     src = r.passes[0].sources["ps"]
     assert "vec4 f(sampler2D s, vec2 uv)" in src and "return f(A, uv);" in src
+
+
+def test_a_loop_indexing_a_resource_array_by_its_counter_is_unrolled():
+    src = _ps("float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; [unroll] for (int i = 2; i >= 0; i -= 2) "
+              "a += Layers[i].Sample(S, uv) * i; return a + i; }")
+    body = src[src.index("vec4 PS(vec2 uv)"):]
+    assert body.index("a += texture(Layers_2_S, uv) * vec4(2.0);") < body.index("a += texture(Layers_0_S, uv) * vec4(0.0);")
+    assert "int i = -2;" in body and "return a + vec4(i);" in body and "Layers_1" not in body
+
+
+def test_a_loop_without_resource_indices_stays_a_loop():
+    src = _ps("float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; for (int i = 0; i < 3; i++) "
+              "a += T0.Sample(S, uv * i); return a; }")
+    assert "for (; i < 3; i++)" in src

@@ -9,7 +9,9 @@ expression names to one declared resource when it compiles, and so does this pas
   clone reading those globals instead of its parameters;
 - an element of a global array of textures or samplers, indexed by a constant, is a global of its
   own (`Layers[2]`): Direct3D binds each element to a register of its own;
-- a local texture or sampler is another name for the global it is initialised (or assigned) from.
+- a local texture or sampler is another name for the global it is initialised (or assigned) from;
+- a `for` loop with constant bounds whose body indexes a resource array by its counter is unrolled,
+  as Microsoft's compiler unrolls it, so that each index is a constant.
 
 What does not resolve to one declared resource (an index known only at run time, a resource
 chosen by `?:`, returned, or an out parameter) is refused at its location, saying why.  DX9
@@ -130,6 +132,49 @@ class Resources:
             self.functions[clone.uid] = ir.Function(clone, self.body(callee, env))
         return replace(call, func=clone, args=tuple(a for k, a in enumerate(call.args) if k not in bound))
 
+    # -------------------------------------------------------------- loops
+
+    def unrolled(self, s: ir.For) -> ir.Block | None:
+        """A `for` loop whose body indexes a resource array by its counter, as a copy of the body
+        per iteration with the counter a constant in each, as Microsoft's compiler unrolls such a
+        loop (warning X3550, "forcing loop to unroll"): `for (int i = a; i < b; i++)`, its counter
+        a constant start, bound and step, written only by the step, without break or continue.
+        None where the loop is not so (its indices are then refused)."""
+        if len(s.init) != 1 or not isinstance(s.init[0], ir.Local) or s.cond is None or s.step is None:
+            return None
+        i = s.init[0].var
+        counter = lambda n: isinstance(n, ir.VarRef) and n.var.uid == i.uid  # noqa: E731
+        body = list(ir.walk(s.body))
+        if not any(isinstance(n, ir.Index) and is_bound(n.type) and any(counter(x) for x in ir.walk(n.index))
+                   for n in body):
+            return None
+        if any(isinstance(n, (ir.Break, ir.Continue)) or _writes(n, i) for n in body) or \
+                not isinstance(i.type, T.Scalar) or not i.type.kind.is_int or s.init[0].init is None:
+            return None
+        step = s.step
+        if isinstance(step, ir.IncDec) and counter(step.target):
+            delta = ir.Const(i.type, 1 if step.op == "++" else -1)
+            advance = ir.Binary(i.type, "+", ir.VarRef(i.type, i), delta)
+        elif isinstance(step, ir.Assign) and counter(step.target) and step.op in ("+=", "-="):
+            advance = ir.Binary(i.type, step.op[0], ir.VarRef(i.type, i), step.value)
+        else:
+            return None
+        try:
+            k = fold(s.init[0].init, self._consts)
+            copies = []
+            while fold(s.cond, {**self._consts, i.uid: k}):
+                if len(copies) == _MAX_UNROLLED:
+                    return None
+                copies.append(ir.transform(s.body, lambda n, k=k: ir.Const(i.type, k, span=n.span)
+                                           if counter(n) else None))
+                k = fold(advance, {**self._consts, i.uid: k})
+        except NotConstant:
+            return None
+        # the counter lives on after the loop (legacy effect scoping), with its last value
+        return ir.Block((ir.Local(i, ir.Const(i.type, k, span=s.span), span=s.span),
+                         *(c if isinstance(c, ir.Block) else ir.Block((c,), span=s.span) for c in copies)),
+                        span=s.span)
+
     # -------------------------------------------------------------- array elements
 
     def element(self, e: ir.Index) -> ir.VarRef:
@@ -143,7 +188,8 @@ class Resources:
             raise Refused("bad-index", f"the index of '{array.name}[...]' must be a constant: up to shader "
                           f"model 5.0, HLSL resolves each element of a resource array it reads when it compiles "
                           f"(run-time indices are shader model 5.1, which fxc does not compile); write a literal "
-                          f"or a constant, or unroll the loop by hand",
+                          f"or a constant (the counter of a `for` loop with constant bounds is one: the loop "
+                          f"is unrolled)",
                           e.index.span or e.span, Note(f"'{array.name}' is declared here", array.span))
         size = array.type.size
         if not 0 <= k < size:
@@ -154,6 +200,24 @@ class Resources:
             var = self._elements[(array.uid, k)] = replace(
                 array, name=f"{array.name}[{k}]", type=array.type.element, uid=fresh_uid())
         return ir.VarRef(var.type, var, span=e.span)
+
+
+_MAX_UNROLLED = 1024   # iterations of a loop unrolled for its resource indices
+
+
+def _writes(n, v: ir.Variable) -> bool:
+    """Whether node n writes variable v (an assignment, ++ / --, an out argument)."""
+    def names(x):
+        while isinstance(x, (ir.Index, ir.FieldRef, ir.Swizzle, ir.MatrixSwizzle, ir.Convert)):
+            x = x.operand if isinstance(x, ir.Convert) else x.base
+        return isinstance(x, ir.VarRef) and x.var.uid == v.uid
+    if isinstance(n, (ir.Assign, ir.IncDec)):
+        return names(n.target)
+    if isinstance(n, ir.Call):
+        return any(p.direction != "in" and names(a) for p, a in zip(n.func.params, n.args))
+    if isinstance(n, (ir.IntrinsicCall, ir.MethodCall)):
+        return any(d != "in" and names(a) for d, a in zip(n.resolved.directions, n.args))
+    return False
 
 
 def _touched(n) -> bool:
@@ -191,6 +255,10 @@ class _Body:
     def stmts(self, items: tuple, depth: int) -> tuple:
         out = []
         for s in items:
+            unrolled = self.res.unrolled(s) if isinstance(s, ir.For) else None
+            if unrolled is not None:   # its counter declared in this block, as the loop's is
+                out += self.stmts(unrolled.stmts, depth)
+                continue
             s = self.stmt(s, depth)
             if s is not None:
                 out.append(s)
@@ -204,6 +272,10 @@ class _Body:
             return self.assign(s.expr, depth)
         if isinstance(s, ir.Block):   # straight on: no new nesting
             return self.block(s, depth)
+        if isinstance(s, ir.For):
+            unrolled = self.res.unrolled(s)
+            if unrolled is not None:
+                return self.block(unrolled, depth)
         changes = {}
         for f in dataclasses.fields(s):
             v = getattr(s, f.name)

@@ -50,3 +50,8 @@ technique ComparisonParameter < float4 Expected = {1, 0, 1, 0}; > { pass { PS4(C
 float4 Queries(Texture2D t) { uint w, h, levels; t.GetDimensions(0, w, h, levels); return float4(w, h, levels, t[uint2(2, 1) * IOne].x + t.mips[1][uint2(1, 0) * IOne].z); }
 float4 QueriesOfParameter() : SV_Target { return Queries(Grid); }
 technique QueriesOfParameter < float4 Expected = {4, 4, 3, 3}; > { pass { PS4(QueriesOfParameter); } }
+
+// a loop indexing a resource array by its counter is unrolled (Microsoft's compiler does so,
+// warning X3550): texels (0, 1), (1, 1), (2, 1) of the three layers summed
+float4 LoopOverArray() : SV_Target { float4 a = 0; for (int i = 0; i < 3; i++) a += Layers[i].Load(int3(i, 1, 0) * IOne); return a; }
+technique LoopOverArray < float4 Expected = {3, 3, 0, 3}; > { pass { PS4(LoopOverArray); } }
