@@ -95,6 +95,10 @@ REFUSED = [
      'float4 PS(float2 uv : TEXCOORD0) : SV_Target { Texture2D t; Pick(t); return t.Sample(S, uv); }\n'
      '                                                                 ^\n'
      "t.fx:3:11: note: 't' is declared here\n"),
+    ('static_without_a_resource',
+     'static Texture2D None_;\nfloat4 PS(float2 uv : TEXCOORD0) : SV_Target { return None_.Sample(S, uv); }',
+     "t.fx:4:55: error: static 'None_' must be initialised with one declared resource: HLSL resolves each "
+     "texture and sampler to one declared resource when it compiles [unsupported]\n"),
     ('local_array',
      'float4 PS(float2 uv : TEXCOORD0) : SV_Target { Texture2D a[2] = {T0, T1}; return a[0].Sample(S, uv); }',
      "t.fx:3:58: error: local arrays of textures or samplers ('Texture2D[2] a') are not supported by fxc; "
@@ -157,3 +161,9 @@ def test_a_loop_without_resource_indices_stays_a_loop():
     src = _ps("float4 PS(float2 uv : TEXCOORD0) : SV_Target { float4 a = 0; for (int i = 0; i < 3; i++) "
               "a += T0.Sample(S, uv * i); return a; }")
     assert "for (; i < 3; i++)" in src
+
+
+def test_a_static_resource_stands_for_its_initialiser():
+    src = _ps("static Texture2D Alias = T1; static SamplerState Same = S;\n"
+              "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return Alias.Sample(Same, uv); }")
+    assert "uniform sampler2D T1_S;" in src and "return texture(T1_S, uv);" in src and "Alias" not in src

@@ -9,7 +9,8 @@ expression names to one declared resource when it compiles, and so does this pas
   clone reading those globals instead of its parameters;
 - an element of a global array of textures or samplers, indexed by a constant, is a global of its
   own (`Layers[2]`): Direct3D binds each element to a register of its own;
-- a local texture or sampler is another name for the global it is initialised (or assigned) from;
+- a local (or static) texture or sampler is another name for the global it is initialised (or
+  assigned) from;
 - a `for` loop with constant bounds whose body indexes a resource array by its counter is unrolled,
   as Microsoft's compiler unrolls it, so that each index is a constant.
 
@@ -78,6 +79,9 @@ class Resources:
         self._elements: dict[tuple[int, int], ir.Variable] = {}
         self._consts = {g.var.uid: g.value for g in module.globals
                         if g.var.storage == "const" and g.value is not None}
+        # `static Texture2D t = T0;`: another name for T0 (None: it names no one global)
+        self.statics = {g.var.uid: g.init.var if isinstance(g.init, ir.VarRef) and g.init.var.storage == "global"
+                        else None for g in module.globals if g.var.storage == "static" and is_resource(g.var.type)}
 
     def entry(self, fn: ir.Function) -> ir.Function:
         """The entry point with its resources bound; self.functions has what it calls."""
@@ -110,7 +114,7 @@ class Resources:
         bound = [k for k, p in enumerate(decl.params) if is_bound(p.type)]
         if not bound:
             if callee.decl.uid not in self._plain:
-                self._plain[decl.uid] = callee   # (a call of itself would find it: no recursion in HLSL)
+                self._plain[decl.uid] = callee   # while its body is rewritten
                 body = self.body(callee, {})
                 fn = callee if body is callee.body else ir.Function(decl, body)
                 self._plain[decl.uid] = self.functions[decl.uid] = fn
@@ -224,6 +228,8 @@ def _touched(n) -> bool:
     """Whether the pass rewrites node n (in a function without bound parameters)."""
     if isinstance(n, ir.Local):
         return is_resource(n.var.type)
+    if isinstance(n, ir.VarRef):
+        return n.var.storage == "static" and is_resource(n.var.type)
     if isinstance(n, ir.Call):
         return is_bound(n.func.return_type) or any(is_bound(p.type) for p in n.func.params)
     return isinstance(n, (ir.Index, ir.Assign, ir.Conditional, ir.Comma)) and is_bound(n.type)
@@ -332,6 +338,12 @@ class _Body:
             if v is None:
                 raise Refused("unsupported", f"'{n.var.name}' is read before a resource is assigned to it",
                               n.span, Note(f"'{n.var.name}' is declared here", n.var.span))
+            return ir.VarRef(v.type, v, span=n.span)
+        if isinstance(n, ir.VarRef) and n.var.uid in self.res.statics:
+            v = self.res.statics[n.var.uid]
+            if v is None:
+                raise Refused("unsupported", f"static '{n.var.name}' must be initialised with one declared "
+                              f"resource: {_RESOLVES}", n.span, Note(f"'{n.var.name}' is declared here", n.var.span))
             return ir.VarRef(v.type, v, span=n.span)
         if isinstance(n, ir.Call):
             return self.res.call(n)
