@@ -165,7 +165,7 @@ def _varyings_out(prog: StageProgram) -> dict:
 
 
 def _share_layout(module: ir.Module, programs: dict[str, StageProgram]) -> None:
-    """Pass 6: one uniform list and one set of sampler bindings for the whole pass, so that
+    """Pass 7: one uniform list and one set of sampler bindings for the whole pass, so that
     stages linked together (or bound to one Vulkan descriptor set) agree on them."""
     used = {v.uid for prog in programs.values() for v in prog.uniforms}
     order = module.global_order

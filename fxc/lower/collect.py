@@ -1,4 +1,4 @@
-"""Pass 2: what a stage uses: functions (callees first), globals, struct types.
+"""Pass 3: what a stage uses: functions (callees first), globals, struct types.
 
 Only what the entry point can reach is emitted, so each GLSL shader is small and an effect's
 other techniques cost nothing.

@@ -1,4 +1,4 @@
-"""Pass 4: an entry point's parameters and results as GLSL interface variables, by semantic.
+"""Pass 5: an entry point's parameters and results as GLSL interface variables, by semantic.
 
 Vertex inputs become attributes named after their semantic (a_POSITION0, a_TEXCOORD0), so a
 runtime binds meshes by semantic.  Varyings between the stages are matched by semantic too and

@@ -1,4 +1,4 @@
-"""Pass 3: combined samplers for DX9 samplers and DX10 (texture, SamplerState) pairs.
+"""Pass 4: combined samplers for DX9 samplers and DX10 (texture, SamplerState) pairs.
 
 GLSL has no separate texture and sampler objects (in the dialects fxc emits), so every texture
 read goes through one combined sampler uniform.  The reflection says which texture parameter and
