@@ -71,24 +71,32 @@ def vertex_interface(entry: ir.Function):
                 accs.append(Access(path, t, sem, var))
             inputs[p.uid] = accs
         if p.direction in ("out", "inout"):
-            outputs[p.uid] = _vertex_outputs(parts, varyings)
+            outputs[p.uid] = _stage_outputs(parts, varyings, "v_")
     if entry.decl.return_type != T.VOID:
         parts = []
         _flatten(entry.decl.return_type, entry.decl.return_semantic, (), (), parts)
-        outputs["return"] = _vertex_outputs(parts, varyings)
+        outputs["return"] = _stage_outputs(parts, varyings, "v_")
     return inputs, outputs
 
 
-def _vertex_outputs(parts, varyings) -> list[Access]:
+# the outputs a stage writes to GLSL built-ins (by canonical semantic, else by its base), the rest
+# being varyings; gl_PrimitiveID is a geometry shader's only
+_OUTPUT_BUILTINS = {"POSITION0": "gl_Position", "SV_POSITION0": "gl_Position", "PSIZE": "gl_PointSize",
+                    "SV_PRIMITIVEID": "gl_PrimitiveID"}
+
+
+def _stage_outputs(parts, varyings, prefix: str) -> list[Access]:
+    """The accesses of a vertex (prefix "v_") or geometry ("g_") shader's outputs."""
     accs = []
     for path, t, sem, mods in parts:
         base = semantics.split(sem)[0]
-        if sem in ("POSITION0", "SV_POSITION0"):
-            accs.append(Access(path, t, sem, builtin="gl_Position"))
-        elif base == "PSIZE":
-            accs.append(Access(path, t, sem, builtin="gl_PointSize"))
+        builtin = _OUTPUT_BUILTINS.get(sem) or _OUTPUT_BUILTINS.get(base)
+        if builtin == "gl_PrimitiveID" and prefix != "g_":
+            builtin = None
+        if builtin is not None:
+            accs.append(Access(path, t, sem, builtin=builtin))
         else:
-            accs.append(Access(path, t, sem, InterfaceVar(f"v_{sem}", sem, _varying_type(t), next(varyings),
+            accs.append(Access(path, t, sem, InterfaceVar(f"{prefix}{sem}", sem, _varying_type(t), next(varyings),
                                                           _interp(t, mods))))
     return accs
 
@@ -124,7 +132,7 @@ def geometry_interface(entry: ir.Function, vs_outputs: dict):
             layout_out = STREAMS[p.type.kind]
             parts: list = []
             _flatten(p.type.element, None, (), (), parts)
-            outputs[p.uid] = _geometry_outputs(parts)
+            outputs[p.uid] = _stage_outputs(parts, iter(range(64)), "g_")
             continue
         primitive = primitive_of(p)
         accs = []
@@ -154,23 +162,6 @@ def geometry_interface(entry: ir.Function, vs_outputs: dict):
     instances = attrs.get("instance", (None,))[0]
     layout = GeometryLayout(layout_in, layout_out, int(count), int(instances) if instances is not None else None)
     return inputs, outputs, layout
-
-
-def _geometry_outputs(parts) -> list[Access]:
-    accs = []
-    varyings = iter(range(64))
-    for path, t, sem, mods in parts:
-        base = semantics.split(sem)[0]
-        if base in ("POSITION", "SV_POSITION"):
-            accs.append(Access(path, t, sem, builtin="gl_Position"))
-        elif base == "PSIZE":
-            accs.append(Access(path, t, sem, builtin="gl_PointSize"))
-        elif base == "SV_PRIMITIVEID":
-            accs.append(Access(path, t, sem, builtin="gl_PrimitiveID"))
-        else:
-            accs.append(Access(path, t, sem, InterfaceVar(f"g_{sem}", sem, _varying_type(t), next(varyings),
-                                                          _interp(t, mods))))
-    return accs
 
 
 def pixel_interface(entry: ir.Function, vs_outputs: dict):
