@@ -3,6 +3,8 @@ interface variables into the entry point's parameters and its results out again.
 
 from __future__ import annotations
 
+import itertools
+
 from ..semantic import ir
 from ..semantic import types as T
 from ..lower.interface import is_output_stream
@@ -24,8 +26,10 @@ class StageWriter(Emitter):
             self.fn_names[uid_fn.decl.uid] = self.function_name(uid_fn)
         for g in p.uniforms:
             self.names[g.uid] = glsl_name(g.name)
+        hoisted = itertools.count(1)
         for g in p.consts + p.statics:
-            self.names[g.var.uid] = glsl_name(g.var.name)
+            self.names[g.var.uid] = glsl_name(g.var.name) if g.function is None else \
+                hoisted_name(next(hoisted), g.var.name)
         body_lines = self.functions_and_main()
         geometry = self.geometry_lines()
         out = [self.d.version]
@@ -320,3 +324,11 @@ def _elem(t: T.Type) -> T.Type:
 
 def _path(path: tuple) -> str:
     return "".join(f"[{x}]" if isinstance(x, int) else f".{glsl_name(x)}" for x in path)
+
+
+def hoisted_name(k: int, name: str) -> str:
+    """The GLSL name of a function's static local, hoisted to a global: `fxc_<k>_<name>`.  Every
+    other fxc-made name has a letter after `fxc_` and no user name starts with `fxc_` (glsl_name
+    renames those), so the number alone keeps it apart from them all; the HLSL name after it is for
+    readers (without its leading `_`s: GLSL reserves `__`)."""
+    return f"fxc_{k}_{glsl_name(name).lstrip('_')}"

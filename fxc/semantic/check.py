@@ -19,7 +19,7 @@ from ..syntax import ast as A
 from ..syntax.printer import print_expr
 from . import intrinsics, ir
 from . import types as T
-from .fold import NotConstant, fold
+from .fold import NotConstant, build, fold
 from .types import Kind, Rank
 from .values import scalar_cast
 
@@ -623,7 +623,7 @@ class Checker:
                 self.error("redefinition", f"'{dec.name}' is already defined in this scope", dec.span,
                            Note("the earlier definition is here", existing.span))
                 return None
-        storage = "const" if "const" in modifiers else "local"
+        storage = "const" if "const" in modifiers else "static" if "static" in modifiers else "local"
         var = ir.Variable(dec.name, t, storage, next(_uid), tuple(modifiers), span=dec.span)
         init = None
         if dec.init is not None:
@@ -636,9 +636,39 @@ class Checker:
         elif storage == "const":
             self.error("const-init", f"constant '{dec.name}' needs an initial value", dec.span)
         self.scope.values[dec.name] = var
+        if storage == "static":
+            self.static_local(var, init, dec)
+            return None
         if for_init:
             self.loop_vars.add(var.uid)
         return ir.Local(var, init, span=dec.span)
+
+    def static_local(self, var: ir.Variable, init: ir.Expr | None, dec: A.Declarator) -> None:
+        """A `static` local is "initialized one time and persists between function calls", and
+        "if the declaration does not include an initializer, the value is set to zero" (Microsoft,
+        "Variable Syntax"): a static global of the module that only its block can name.  Its
+        initialiser runs once, at the start of main with the static globals', so it may read what
+        they may (parameters, globals, functions) but not the function's parameters or locals."""
+        if init is not None:
+            module = {g.var.uid for g in self.global_list}
+            bad = next((n for n in ir.walk(init) if isinstance(n, ir.VarRef) and n.var.uid not in module), None)
+            if bad is not None:
+                what = "parameter" if bad.var.storage == "param" else "local variable"
+                self.error("static-init", f"the initial value of static variable '{var.name}' must not depend on the "
+                           f"function's parameters or locals: it is set once, before the first call, and reads "
+                           f"{what} '{bad.var.name}'", bad.span or dec.init.span,
+                           Note(f"'{bad.var.name}' is declared here", bad.var.span))
+                init = None
+        value = None
+        if init is None and T.is_flat_numeric(var.type):
+            value = build([0] * T.components(var.type), var.type)
+            init = ir.Const(var.type, value, span=dec.span)
+        elif init is not None:
+            try:
+                value = fold(init, self.consts)
+            except NotConstant:
+                pass
+        self.global_list.append(ir.Global(var, init, value, self.fn.decl.name))
 
 
     def cond_expr(self, e: A.Expr, what: str) -> ir.Expr | None:

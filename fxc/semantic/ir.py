@@ -311,6 +311,9 @@ class Global:
     var: Variable
     init: Expr | None           # the checked initialiser (static globals may use parameters)
     value: object = None        # the folded value when the initialiser is constant
+    # a function's `static` local, hoisted: its storage lives as long as a static global's and its
+    # initialiser runs once, with theirs, but its name is the function's (no module-level name)
+    function: str | None = None
 
 
 @dataclass(frozen=True)
@@ -349,7 +352,8 @@ class Module:
 
     @cached_property
     def globals_by_name(self) -> dict[str, Variable]:
-        return {g.var.name: g.var for g in self.globals}
+        """The globals a name at module level means (a function's static local is none of them)."""
+        return {g.var.name: g.var for g in self.globals if g.function is None}
 
     @cached_property
     def global_order(self) -> dict[int, int]:
