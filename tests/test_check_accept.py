@@ -298,10 +298,39 @@ def test_block_scopes_shadow():
     assert ret.value.type == T.FLOAT
 
 
-def test_static_local():
+def test_static_local_is_a_global_of_its_function():
     r = check_clean("float f() { static float k = 1; k += 1; return k; }")
-    local = nodes(function(r, "f").body, ir.Local)[0]
-    assert "static" in local.var.modifiers and local.var.storage == "local"
+    assert nodes(function(r, "f").body, ir.Local) == []
+    (g,) = r.module.globals
+    assert (g.var.name, g.var.storage, g.function, g.value) == ("k", "static", "f", 1.0)
+    ret = nodes(function(r, "f").body, ir.Return)[0]
+    assert ret.value.var.uid == g.var.uid and r.effect.parameters == ()
+
+
+def test_static_local_without_initialiser_is_zero():
+    r = check_clean("struct S { float2 a; bool b; }; float f() { static S s; static int3 i[2]; return s.a.x + i[1].z; }")
+    s, i = r.module.globals
+    assert s.value == ((0.0, 0.0), False) and s.init == ir.Const(s.var.type, s.value)
+    assert i.value == ((0, 0, 0), (0, 0, 0))
+
+
+def test_static_local_keeps_the_global_of_its_name():
+    r = check_clean("float n = 1; float f() { static float n = 2; return n; } float g() { return n; }")
+    glob, local = r.module.globals
+    assert local.function == "f" and r.module.globals_by_name == {"n": glob.var}
+    assert nodes(function(r, "g").body, ir.Return)[0].value.var.uid == glob.var.uid
+    assert nodes(function(r, "f").body, ir.Return)[0].value.var.uid == local.var.uid
+    assert [p.name for p in r.effect.parameters] == ["n"]
+
+
+def test_static_local_initialiser_may_read_parameters_globals_and_constants():
+    r = check_clean("float P = 3; static float G = 2; float h() { return P; } "
+                    "float f() { const float k = 4; static float a = P * G + h(); static float b = k * 2; "
+                    "static float c = a; return a + b + c; }")
+    a, b, c = r.module.globals[2:]
+    assert a.value is None and isinstance(a.init, ir.Binary)
+    assert b.init == ir.Const(T.FLOAT, 8.0) and b.value == 8.0
+    assert c.init.var.uid == a.var.uid
 
 
 def test_const_local_sizes_an_array():

@@ -547,6 +547,41 @@ CASES = [
      't.fx:1:22: error: struct members cannot have initialisers [bad-member]\n'
      'struct S { float a = 1; };\n'
      '                     ^\n'),
+    # ---- static locals: module storage, the block's name, an initialiser run once before any call
+    ('static_local_reads_parameter',
+     'float f(float x) { static float s = x * 2; return s; }',
+     "t.fx:1:37: error: the initial value of static variable 's' must not depend on the function's parameters or locals: it is set once, before the first call, and reads parameter 'x' [static-init]\n"
+     'float f(float x) { static float s = x * 2; return s; }\n'
+     '                                    ^\n'
+     "t.fx:1:9: note: 'x' is declared here\n"
+     'float f(float x) { static float s = x * 2; return s; }\n'
+     '        ^~~~~~~\n'),
+    ('static_local_reads_local',
+     'float f() { float y = 1; static float2 s = {2, y}; return s.x; }',
+     "t.fx:1:48: error: the initial value of static variable 's' must not depend on the function's parameters or locals: it is set once, before the first call, and reads local variable 'y' [static-init]\n"
+     'float f() { float y = 1; static float2 s = {2, y}; return s.x; }\n'
+     '                                               ^\n'
+     "t.fx:1:19: note: 'y' is declared here\n"
+     'float f() { float y = 1; static float2 s = {2, y}; return s.x; }\n'
+     '                  ^~~~~\n'),
+    ('static_local_reads_local_in_call',
+     'float g(float a) { return a; } float f() { float y = 1; static float2 s = float2(g(y), 1); return s.x; }',
+     "t.fx:1:84: error: the initial value of static variable 's' must not depend on the function's parameters or locals: it is set once, before the first call, and reads local variable 'y' [static-init]\n"
+     'float g(float a) { return a; } float f() { float y = 1; static float2 s = float2(g(y), 1); return s.x; }\n'
+     '                                                                                   ^\n'
+     "t.fx:1:50: note: 'y' is declared here\n"
+     'float g(float a) { return a; } float f() { float y = 1; static float2 s = float2(g(y), 1); return s.x; }\n'
+     '                                                 ^~~~~\n'),
+    ('static_local_out_of_scope',
+     'float f() { { static float s = 1; } return s; }',
+     "t.fx:1:44: error: undeclared identifier 's' [undeclared]\n"
+     'float f() { { static float s = 1; } return s; }\n'
+     '                                           ^\n'),
+    ('static_local_of_another_function',
+     'float f() { static float s; return s; } float g() { return s; }',
+     "t.fx:1:60: error: undeclared identifier 's' [undeclared]\n"
+     'float f() { static float s; return s; } float g() { return s; }\n'
+     '                                                           ^\n'),
     # ---- control flow
     ('missing_return',
      'float f(float x) { if (x > 0) return 1; }',

@@ -648,26 +648,28 @@ class Checker:
         "if the declaration does not include an initializer, the value is set to zero" (Microsoft,
         "Variable Syntax"): a static global of the module that only its block can name.  Its
         initialiser runs once, at the start of main with the static globals', so it may read what
-        they may (parameters, globals, functions) but not the function's parameters or locals."""
+        theirs may (effect parameters, globals, functions, constants) but not the function's
+        parameters or locals."""
+        value = None
         if init is not None:
+            try:
+                value = fold(init, self.consts)
+            except NotConstant:
+                pass
             module = {g.var.uid for g in self.global_list}
             bad = next((n for n in ir.walk(init) if isinstance(n, ir.VarRef) and n.var.uid not in module), None)
-            if bad is not None:
+            if bad is not None and value is not None:   # the function's constants, folded
+                init = ir.Const(var.type, value, span=init.span)
+            elif bad is not None:
                 what = "parameter" if bad.var.storage == "param" else "local variable"
                 self.error("static-init", f"the initial value of static variable '{var.name}' must not depend on the "
                            f"function's parameters or locals: it is set once, before the first call, and reads "
                            f"{what} '{bad.var.name}'", bad.span or dec.init.span,
                            Note(f"'{bad.var.name}' is declared here", bad.var.span))
                 init = None
-        value = None
         if init is None and T.is_flat_numeric(var.type):
             value = build([0] * T.components(var.type), var.type)
             init = ir.Const(var.type, value, span=dec.span)
-        elif init is not None:
-            try:
-                value = fold(init, self.consts)
-            except NotConstant:
-                pass
         self.global_list.append(ir.Global(var, init, value, self.fn.decl.name))
 
 

@@ -38,6 +38,11 @@ float FromParameter() { static float s = One * 3; s += One; return s; }
 float4 InitialiserFromParameter() : COLOR { float a = FromParameter(); float b = FromParameter(); return float4(a, b, FromParameter(), 0); }
 technique InitialiserFromParameter < float4 Expected = {4, 5, 6, 0}; > { pass { PS3(InitialiserFromParameter); } }
 
+// ... and the function's constants, whose values are known before any call.
+float FromConstant() { const float k = 2; static float s = k * 3; s += One; return s; }
+float4 InitialiserFromLocalConstant() : COLOR { float a = FromConstant(); return float4(a, FromConstant(), 0, 1); }
+technique InitialiserFromLocalConstant < float4 Expected = {7, 8, 0, 1}; > { pass { PS3(InitialiserFromLocalConstant); } }
+
 // A static in a loop's body is initialised once, not at each iteration.
 float4 InitialisedOnceInALoop() : SV_Target
 {
