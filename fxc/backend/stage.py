@@ -170,7 +170,9 @@ class StageWriter(Emitter):
         self.line("void main()")
         self.line("{")
         self.depth += 1
-        for g in p.statics:
+        # constant initial values first: they hold before anything runs, so an initialiser that
+        # calls a function finds that function's statics set (and they are not set again after it)
+        for g in sorted(p.statics, key=lambda g: g.value is None):
             if g.init is not None:
                 self.line(f"{self.names[g.var.uid]} = {self.expr(g.init, ASSIGN)};")
         args = []

@@ -43,6 +43,13 @@ float FromConstant() { const float k = 2; static float s = k * 3; s += One; retu
 float4 InitialiserFromLocalConstant() : COLOR { float a = FromConstant(); return float4(a, FromConstant(), 0, 1); }
 technique InitialiserFromLocalConstant < float4 Expected = {7, 8, 0, 1}; > { pass { PS3(InitialiserFromLocalConstant); } }
 
+// An initialiser may call a function with statics of its own: theirs, constant, are set first.
+float Later();
+float CallsLater() { static float a = Later() * 10; a += 1; return a; }
+float Later() { static float c = 5; c += 1; return c; }
+float4 InitialiserCallsAFunction() : COLOR { float x = CallsLater(); return float4(x, Later(), CallsLater(), 0); }
+technique InitialiserCallsAFunction < float4 Expected = {61, 7, 62, 0}; > { pass { PS3(InitialiserCallsAFunction); } }
+
 // A static in a loop's body is initialised once, not at each iteration.
 float4 InitialisedOnceInALoop() : SV_Target
 {

@@ -49,10 +49,10 @@ void main()
 {
     n = 100.0;
     fxc_1_n = 0.0;
-    fxc_2_n = Gain * 3.0;
     fxc_3_n = float[3](0.0, 0.0, 0.0);
     fxc_4_acc = Acc(0.0, 0);
     fxc_5_fromConst = 8;
+    fxc_2_n = Gain * 3.0;
     vec4 fxc_result = PS();
     o_COLOR0 = fxc_result;
 }
