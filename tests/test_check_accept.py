@@ -314,6 +314,15 @@ def test_static_local_without_initialiser_is_zero():
     assert i.value == ((0, 0, 0), (0, 0, 0))
 
 
+def test_static_global_without_initialiser_is_zero():
+    """Zero, as a static local is: GLSL would leave the global undefined."""
+    r = check_clean("static float3 Accum; static float2x2 M[2]; static float4 Given = 1; float f() { return Accum.x; }")
+    accum, m, given = r.module.globals
+    assert accum.value == (0.0, 0.0, 0.0) and accum.init == ir.Const(accum.var.type, accum.value)
+    assert m.value == (((0.0, 0.0), (0.0, 0.0)),) * 2
+    assert given.value == (1.0, 1.0, 1.0, 1.0)
+
+
 def test_static_local_keeps_the_global_of_its_name():
     r = check_clean("float n = 1; float f() { static float n = 2; return n; } float g() { return n; }")
     glob, local = r.module.globals

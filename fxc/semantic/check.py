@@ -544,6 +544,8 @@ class Checker:
             self.error("unsupported", "asm shaders are not supported; write the shader in HLSL", dec.init.span)
         elif storage == "const":
             self.error("const-init", f"constant '{dec.name}' needs an initial value", dec.span)
+        elif storage == "static" and dec.init is None and T.is_flat_numeric(t):
+            init, value = _zero(t, dec.span)   # a static without an initialiser is zero, as a static local is
         self.globals.values[dec.name] = var
         self.global_decls[var.uid] = dec
         self.global_list.append(ir.Global(var, init, value))
@@ -936,8 +938,7 @@ class Checker:
                            Note(f"'{bad.var.name}' is declared here", bad.var.span))
                 init = None
         if init is None and T.is_flat_numeric(var.type):
-            value = build([0] * T.components(var.type), var.type)
-            init = ir.Const(var.type, value, span=dec.span)
+            init, value = _zero(var.type, dec.span)
         self.global_list.append(ir.Global(var, init, value, self.fn.decl.name))
 
 
@@ -1780,6 +1781,13 @@ def _matrix_swizzle(name: str, rows: int, cols: int):
             return f"element '{part}' is outside a {rows}x{cols} matrix"
         elems.append((r, c))
     return tuple(elems)
+
+
+def _zero(t: T.Type, span) -> tuple[ir.Const, object]:
+    """The initial value of a static without one: zero ("if the declaration does not include an
+    initializer, the value is set to zero", Microsoft, "Variable Syntax")."""
+    value = build([0] * T.components(t), t)
+    return ir.Const(t, value, span=span), value
 
 
 def _suggest(name: str, names) -> str:

@@ -101,6 +101,7 @@ vec4 PS(vec2 uv, float face, vec2 vpos)
 
 void main()
 {
+    Accum = vec3(0.0);
     vec2 fxc_uv;
     fxc_uv = v_TEXCOORD0.xy;
     float fxc_face;
