@@ -117,12 +117,14 @@ def test_es300_gather_needs_address_modes_known_when_the_shader_is_written():
     compiled(src.replace("AddressU = BORDER", "AddressU = WRAP") + technique("PS"), "es300")  # not read: no border
 
 
-def test_es300_gather_needs_the_sampler_named_in_the_call():
-    src = ("Texture2D Grid; SamplerState P;\nfloat4 G(SamplerState s, float2 uv) { return Grid.Gather(s, uv); }\n"
+def test_es300_gather_through_a_sampler_parameter_reads_the_argument_states():
+    """The function is specialised for the sampler state it is called with (fxc/lower/resources.py),
+    so the emulated Gather knows that state's address modes."""
+    src = ("Texture2D Grid; SamplerState P { AddressU = WRAP; AddressV = MIRROR; };\n"
+           "float4 G(SamplerState s, float2 uv) { return Grid.Gather(s, uv); }\n"
            "float4 PS(float2 uv : TEXCOORD0) : SV_Target { return G(P, uv); }\n")
-    text = _refused(src)
-    assert text.startswith("t.fx:2:58: error: Gather on es300 writes the sampler's address modes into the shader: "
-                           "its sampler must be a sampler state of the effect, named in the call [unsupported]\n"), text
+    ps = compiled(src + technique("PS"), "es300")[0].passes[0].sources["ps"]
+    assert "fxc_gather_wrap_mirror(Grid_P, uv, ivec2(0))" in ps and "textureGather" not in ps, ps
 
 
 def test_es300_refuses_a_border_on_an_integer_texture():

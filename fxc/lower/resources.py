@@ -75,7 +75,8 @@ class Resources:
         self.nodes = nodes
         self.functions: dict[int, ir.Function] = {}   # uid -> the function as rewritten (clones too)
         self._clones: dict[tuple, ir.FunctionDecl] = {}
-        self._plain: dict[int, ir.Function] = {}
+        self._plain: set[int] = set()                # functions without resource parameters, reached
+        self._pending: list[ir.Function] = []         # of those, the ones whose bodies are still to look at
         self._elements: dict[tuple[int, int], ir.Variable] = {}
         self._consts = {g.var.uid: g.value for g in module.globals
                         if g.var.storage == "const" and g.value is not None}
@@ -84,8 +85,15 @@ class Resources:
                         else None for g in module.globals if g.var.storage == "static" and is_resource(g.var.type)}
 
     def entry(self, fn: ir.Function) -> ir.Function:
-        """The entry point with its resources bound; self.functions has what it calls."""
+        """The entry point with its resources bound; self.functions has what it calls.  The
+        functions it reaches without binding anything are looked at from a worklist, not by
+        recursion: a chain of calls may be as long as the effect."""
         body = self.body(fn, {})
+        while self._pending:
+            callee = self._pending.pop()
+            rewritten = self.body(callee, {})
+            plain = callee if rewritten is callee.body else ir.Function(callee.decl, rewritten)
+            self.functions[callee.decl.uid] = plain
         return fn if body is fn.body else ir.Function(fn.decl, body)
 
     def body(self, fn: ir.Function, env: dict) -> ir.Block:
@@ -113,11 +121,9 @@ class Resources:
                           Note(f"'{decl.name}' is declared here", decl.span))
         bound = [k for k, p in enumerate(decl.params) if is_bound(p.type)]
         if not bound:
-            if callee.decl.uid not in self._plain:
-                self._plain[decl.uid] = callee   # while its body is rewritten
-                body = self.body(callee, {})
-                fn = callee if body is callee.body else ir.Function(decl, body)
-                self._plain[decl.uid] = self.functions[decl.uid] = fn
+            if decl.uid not in self._plain:
+                self._plain.add(decl.uid)
+                self._pending.append(callee)
             return call
         args = []
         for k in bound:
