@@ -78,11 +78,10 @@ class Resources:
         self._plain: set[int] = set()                # functions without resource parameters, reached
         self._pending: list[ir.Function] = []         # of those, the ones whose bodies are still to look at
         self._elements: dict[tuple[int, int], ir.Variable] = {}
-        self._consts = {g.var.uid: g.value for g in module.globals
-                        if g.var.storage == "const" and g.value is not None}
+        self._consts = module.constant_values   # module indexes: made once, not per pass
         # `static Texture2D t = T0;`: another name for T0 (None: it names no one global)
         self.statics = {g.var.uid: g.init.var if isinstance(g.init, ir.VarRef) and g.init.var.storage == "global"
-                        else None for g in module.globals if g.var.storage == "static" and is_resource(g.var.type)}
+                        else None for g in module.statics if is_resource(g.var.type)}
 
     def entry(self, fn: ir.Function) -> ir.Function:
         """The entry point with its resources bound; self.functions has what it calls.  The

@@ -117,6 +117,7 @@ class Checker:
         self.classes: dict[int, ClassInfo] = {}                    # struct uid -> its methods
         self.interfaces: dict[int, dict[str, FunctionGroup]] = {}   # interface uid -> prototypes by name
         self.interface_defaults: dict[int, ir.Variable] = {}       # interface instance uid -> its class instance
+        self.has_interfaces = False   # an interface is declared: shaders may call through one
         self.techniques: list[A.Technique] = []
         self.global_decls: dict[int, A.Declarator] = {}  # variable uid -> its declarator
         self.row_major_default = False
@@ -448,6 +449,7 @@ class Checker:
     def interface_def(self, s: A.StructDef, scope: Scope) -> T.Interface | None:
         """`interface I { prototypes };`: methods only, which classes deriving from it define."""
         it = T.Interface(s.name or "", next(_uid))
+        self.has_interfaces = True
         if s.name in scope.types:
             self.error("redefinition", f"type '{s.name}' is already defined", s.span)
         scope.types[s.name] = it

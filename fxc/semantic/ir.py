@@ -373,6 +373,16 @@ class Module:
         """A global's place in declaration order, by uid."""
         return {g.var.uid: k for k, g in enumerate(self.globals)}
 
+    @cached_property
+    def constant_values(self) -> dict[int, object]:
+        """The folded values of the `static const` globals, by uid."""
+        return {g.var.uid: g.value for g in self.globals if g.var.storage == "const" and g.value is not None}
+
+    @cached_property
+    def statics(self) -> tuple[Global, ...]:
+        """The `static` globals (and the static locals hoisted among them)."""
+        return tuple(g for g in self.globals if g.var.storage == "static")
+
 
 
 _NOT_WALKED = ("type", "span", "var", "func", "resolved", "decl")

@@ -406,7 +406,11 @@ class EffectBuilder:
 
     def interface_uses(self, decl: ir.FunctionDecl) -> list[tuple[ir.Variable, dict]]:
         """The interface instances the function calls methods of, itself or through its callees,
-        in declaration order, each with one call of each of its methods called (by prototype uid)."""
+        in declaration order, each with one call of each of its methods called (by prototype uid).
+        Without an interface in the effect there are none: no walk (a walk per shader is quadratic
+        in an effect of many shaders sharing helpers)."""
+        if not self.c.has_interfaces:
+            return []
         by_uid = self.module.functions_by_uid
         seen, stack, used = {decl.uid}, [decl.uid], {}
         while stack:
