@@ -133,6 +133,16 @@ def float_literal(v: float, constant: bool = False) -> str:
     return text
 
 
+# texture kinds a dialect may lack: (dimensions, the Dialect flag that has them, what is said)
+_TEXTURE_KINDS = (
+    (("1darray",), "texture_1d", "1D texture arrays ('{name}'); declare a Texture2DArray of height 1"),
+    (("buffer",), "texture_buffer", "buffer textures ('{name}' is a {kind}): samplerBuffer needs OpenGL ES 3.20; "
+                                    "compile for glsl330 or glsl450"),
+    (intrinsics.MULTISAMPLED, "texture_multisample", "multisampled textures ('{name}' is a {kind}): sampler2DMS "
+                                                     "needs OpenGL ES 3.10; compile for glsl330 or glsl450"),
+)
+
+
 class Emitter:
     def __init__(self, prog: StageProgram, dialect: Dialect, diags: Diagnostics):
         self.p = prog
@@ -1023,15 +1033,9 @@ class Emitter:
         s = glsl_name(b.name) if b is not None else glsl_name(tvar.name)
         name = e.name
         rest = a[1:] if svar is not None else a
-        if obj_t.dim == "1darray" and not self.d.texture_1d:
-            raise Unsupported(f"{self.d.name} has no 1D texture arrays ('{tvar.name}'); declare a Texture2DArray "
-                              f"of height 1", e.span)
-        if obj_t.dim == "buffer" and not self.d.texture_buffer:
-            raise Unsupported(f"{self.d.name} has no buffer textures ('{tvar.name}' is a {obj_t.kind}): samplerBuffer "
-                              f"needs OpenGL ES 3.20; compile for glsl330 or glsl450", e.span)
-        if obj_t.dim in intrinsics.MULTISAMPLED and not self.d.texture_multisample:
-            raise Unsupported(f"{self.d.name} has no multisampled textures ('{tvar.name}' is a {obj_t.kind}): "
-                              f"sampler2DMS needs OpenGL ES 3.10; compile for glsl330 or glsl450", e.span)
+        for dims, feature, lacks in _TEXTURE_KINDS:
+            if obj_t.dim in dims and not getattr(self.d, feature):
+                raise Unsupported(f"{self.d.name} has no " + lacks.format(name=tvar.name, kind=obj_t.kind), e.span)
         if obj_t.dim == "cubearray":
             self.need(self.d.texture_cube_array, e, f"samplerCubeArray ('{tvar.name}' is a {obj_t.kind}: OpenGL ES "
                       "3.20, GLSL 4.00 or GL_ARB_texture_cube_map_array)")

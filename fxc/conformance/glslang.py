@@ -33,6 +33,7 @@ import tempfile
 from dataclasses import replace
 from pathlib import Path
 
+from ..backend import STAGE_EXT
 from ..dataclass_cache import dataclass
 from ..syntax import ast as A
 from . import spirv_module as SM
@@ -192,7 +193,7 @@ def compile_stage(text: str, entry: str, stage: str, dx9: bool) -> tuple[bytes |
         src = Path(tmp) / "case.hlsl"
         src.write_text(text)
         out = Path(tmp) / "case.spv"
-        r = tools.run("glslangValidator", [*flags, "-e", entry, "-S", {"vs": "vert", "ps": "frag"}[stage], str(src),
+        r = tools.run("glslangValidator", [*flags, "-e", entry, "-S", STAGE_EXT[stage], str(src),
                                            "-o", str(out)], cwd=tmp)
         result = (out.read_bytes() if r.returncode == 0 and out.exists() else None,
                   (r.stdout + r.stderr).replace(str(src), "case.hlsl"))

@@ -54,7 +54,7 @@ def lower_stage(module: ir.Module, effect: Effect, binding,
     entry = specialise(module, binding, globals_by_name)
     if binding.interfaces or any(isinstance(p.type, T.Interface) for p in find_entry(module, binding).decl.params):
         module, entry = link_interfaces(module, entry, binding)
-        resources = Resources(module, nodes)  # the linked module's functions, which the calls now reach
+        resources = resources.reading(module)  # the linked module's functions, which the calls now reach
     entry = resources.entry(entry)
     functions = reachable_functions(module, entry, nodes, resources.functions)
     gvars = used_globals(functions, module, nodes)

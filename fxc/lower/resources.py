@@ -83,6 +83,13 @@ class Resources:
         self.statics = {g.var.uid: g.init.var if isinstance(g.init, ir.VarRef) and g.init.var.storage == "global"
                         else None for g in module.statics if is_resource(g.var.type)}
 
+    def reading(self, module: ir.Module) -> "Resources":
+        """Resources for a stage whose module interface linking rewrote: its own clones of that
+        module's functions, but the pass's one variable per resource array element."""
+        other = Resources(module, self.nodes)
+        other._elements = self._elements
+        return other
+
     def entry(self, fn: ir.Function) -> ir.Function:
         """The entry point with its resources bound; self.functions has what it calls.  The
         functions it reaches without binding anything are looked at from a worklist, not by

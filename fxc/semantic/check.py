@@ -117,7 +117,6 @@ class Checker:
         self.classes: dict[int, ClassInfo] = {}                    # struct uid -> its methods
         self.interfaces: dict[int, dict[str, FunctionGroup]] = {}   # interface uid -> prototypes by name
         self.interface_defaults: dict[int, ir.Variable] = {}       # interface instance uid -> its class instance
-        self.has_interfaces = False   # an interface is declared: shaders may call through one
         self.techniques: list[A.Technique] = []
         self.global_decls: dict[int, A.Declarator] = {}  # variable uid -> its declarator
         self.row_major_default = False
@@ -449,7 +448,6 @@ class Checker:
     def interface_def(self, s: A.StructDef, scope: Scope) -> T.Interface | None:
         """`interface I { prototypes };`: methods only, which classes deriving from it define."""
         it = T.Interface(s.name or "", next(_uid))
-        self.has_interfaces = True
         if s.name in scope.types:
             self.error("redefinition", f"type '{s.name}' is already defined", s.span)
         scope.types[s.name] = it
@@ -928,8 +926,9 @@ class Checker:
                 value = fold(init, self.consts)
             except NotConstant:
                 pass
-            module = {g.var.uid for g in self.global_list}
-            bad = next((n for n in ir.walk(init) if isinstance(n, ir.VarRef) and n.var.uid not in module), None)
+            # the function's parameters, locals and local constants (global ones are declarations of the module)
+            bad = next((n for n in ir.walk(init) if isinstance(n, ir.VarRef)
+                        and n.var.storage in ("param", "local", "const") and n.var.uid not in self.global_decls), None)
             if bad is not None and value is not None:   # the function's constants, folded
                 init = ir.Const(var.type, value, span=init.span)
             elif bad is not None:
@@ -1783,6 +1782,7 @@ def _matrix_swizzle(name: str, rows: int, cols: int):
             return f"element '{part}' is outside a {rows}x{cols} matrix"
         elems.append((r, c))
     return tuple(elems)
+
 
 
 def _zero(t: T.Type, span) -> tuple[ir.Const, object]:

@@ -409,7 +409,7 @@ class EffectBuilder:
         in declaration order, each with one call of each of its methods called (by prototype uid).
         Without an interface in the effect there are none: no walk (a walk per shader is quadratic
         in an effect of many shaders sharing helpers)."""
-        if not self.c.has_interfaces:
+        if not self.c.interfaces:
             return []
         by_uid = self.module.functions_by_uid
         seen, stack, used = {decl.uid}, [decl.uid], {}
